@@ -13,8 +13,8 @@
 #include <unistd.h>
 #include <vector>
 
-#include "conflict_kinds.hpp"
-#include "conflict_table.hpp"
+#include <mapf/geometry/conflict_kinds.hpp>
+#include <mapf/geometry/conflict_table.hpp>
 
 using namespace mapf;
 using namespace mapf::geometry;

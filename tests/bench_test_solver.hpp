@@ -13,7 +13,7 @@
 #include <memory>
 #include <string>
 
-#include "solvers/solver.hpp"
+#include <mapf/solvers/solver.hpp>
 
 namespace mapf::testing {
 

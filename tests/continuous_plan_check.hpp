@@ -5,8 +5,8 @@
 #include <sstream>
 #include <string>
 
-#include "model/plan.hpp"
-#include "model/problem.hpp"
+#include <mapf/model/plan.hpp>
+#include <mapf/model/problem.hpp>
 
 namespace mapf::testing {
 

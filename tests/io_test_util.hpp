@@ -9,7 +9,7 @@
 #include <functional>
 #include <string>
 
-#include "util/input_error.hpp"
+#include <mapf/util/input_error.hpp>
 
 namespace mapf::testing {
 

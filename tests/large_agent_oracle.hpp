@@ -9,9 +9,9 @@
 #include <tuple>
 #include <vector>
 
-#include "model/plan.hpp"
-#include "model/problem.hpp"
-#include "shaped_validation.hpp"
+#include <mapf/model/plan.hpp>
+#include <mapf/model/problem.hpp>
+#include <mapf/geometry/shaped_validation.hpp>
 
 namespace mapf::test {
 

@@ -4,7 +4,7 @@
 #include <functional>
 #include <sstream>
 
-#include "validate/discrete_validator.hpp"
+#include <mapf/validate/discrete_validator.hpp>
 
 namespace mapf::test {
 

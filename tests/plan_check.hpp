@@ -5,8 +5,8 @@
 // ("" when the plan is valid) and the plan's costs.
 #include <string>
 
-#include "model/plan.hpp"
-#include "model/problem.hpp"
+#include <mapf/model/plan.hpp>
+#include <mapf/model/problem.hpp>
 
 namespace mapf::test {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "bench_csv.hpp"
-#include "util/input_error.hpp"
+#include <mapf/util/input_error.hpp>
 
 using namespace mapf;
 using namespace mapf::bench;

@@ -4,7 +4,7 @@
 
 #include "bench_csv.hpp"
 #include "bench_scenarios.hpp"
-#include "util/input_error.hpp"
+#include <mapf/util/input_error.hpp>
 
 using namespace mapf::bench;
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "continuous/conflicts.hpp"
+#include <mapf/continuous/conflicts.hpp>
 
 using namespace mapf;
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "continuous/disc_motion.hpp"
+#include <mapf/continuous/disc_motion.hpp>
 
 using namespace mapf;
 

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <memory>
 
-#include "continuous/agent_graph.hpp"
-#include "continuous/disc_motion.hpp"
-#include "continuous/sipp.hpp"
-#include "model/problem.hpp"
+#include <mapf/continuous/agent_graph.hpp>
+#include <mapf/continuous/disc_motion.hpp>
+#include <mapf/continuous/sipp.hpp>
+#include <mapf/model/problem.hpp>
 
 using namespace mapf;
 

@@ -5,8 +5,8 @@
 #include <limits>
 #include <random>
 
-#include "conflict_kinds.hpp"
-#include "convex_hull.hpp"
+#include <mapf/geometry/conflict_kinds.hpp>
+#include <mapf/geometry/convex_hull.hpp>
 
 using namespace mapf;
 using namespace mapf::geometry;

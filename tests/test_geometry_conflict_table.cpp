@@ -5,8 +5,8 @@
 #include <fstream>
 #include <random>
 
-#include "conflict_kinds.hpp"
-#include "conflict_table.hpp"
+#include <mapf/geometry/conflict_kinds.hpp>
+#include <mapf/geometry/conflict_table.hpp>
 
 using namespace mapf;
 using namespace mapf::geometry;

@@ -9,10 +9,10 @@
 #include <optional>
 #include <random>
 
-#include "conflict_kinds.hpp"
-#include "convex_hull.hpp"
-#include "fcl_shape.hpp"
-#include "timed_pair.hpp"
+#include <mapf/geometry/conflict_kinds.hpp>
+#include <mapf/geometry/convex_hull.hpp>
+#include <mapf/geometry/fcl_shape.hpp>
+#include <mapf/geometry/timed_pair.hpp>
 
 using namespace mapf;
 using namespace mapf::geometry;

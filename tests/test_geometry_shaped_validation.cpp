@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "model/grid.hpp"
-#include "model/problem.hpp"
-#include "io/json.hpp"
-#include "shaped_validation.hpp"
-#include "validate/continuous_validator.hpp"
+#include <mapf/model/grid.hpp>
+#include <mapf/model/problem.hpp>
+#include <mapf/io/json.hpp>
+#include <mapf/geometry/shaped_validation.hpp>
+#include <mapf/validate/continuous_validator.hpp>
 
 using namespace mapf;
 using mapf::geometry::validateShapedPlan;

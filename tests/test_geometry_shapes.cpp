@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "io/json.hpp"
-#include "shape.hpp"
-#include "util/input_error.hpp"
+#include <mapf/io/json.hpp>
+#include <mapf/geometry/shape.hpp>
+#include <mapf/util/input_error.hpp>
 
 using namespace mapf;
 using namespace mapf::geometry;

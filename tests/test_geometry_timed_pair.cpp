@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "conflict_kinds.hpp"
-#include "timed_pair.hpp"
+#include <mapf/geometry/conflict_kinds.hpp>
+#include <mapf/geometry/timed_pair.hpp>
 
 using namespace mapf;
 using namespace mapf::geometry;

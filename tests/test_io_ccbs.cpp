@@ -9,11 +9,11 @@
 #include <memory>
 #include <string>
 
-#include "io/ccbs_xml.hpp"
-#include "io/grid_problem.hpp"
-#include "io/movingai.hpp"
-#include "util/input_error.hpp"
-#include "validate/continuous_validator.hpp"
+#include <mapf/io/ccbs_xml.hpp>
+#include <mapf/io/grid_problem.hpp>
+#include <mapf/io/movingai.hpp>
+#include <mapf/util/input_error.hpp>
+#include <mapf/validate/continuous_validator.hpp>
 
 using namespace mapf;
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "io/graphml.hpp"
+#include <mapf/io/graphml.hpp>
 #include "io_test_util.hpp"
 
 using namespace mapf;

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "io/instance.hpp"
+#include <mapf/io/instance.hpp>
 #include "io_test_util.hpp"
 
 using namespace mapf;

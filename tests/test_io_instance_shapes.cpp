@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "io/instance.hpp"
+#include <mapf/io/instance.hpp>
 #include "io_test_util.hpp"
 
 using namespace mapf;

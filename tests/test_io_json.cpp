@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "io/json.hpp"
+#include <mapf/io/json.hpp>
 #include "io_test_util.hpp"
 
 using namespace mapf;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "io/grid_problem.hpp"
-#include "io/movingai.hpp"
+#include <mapf/io/grid_problem.hpp>
+#include <mapf/io/movingai.hpp>
 #include "io_test_util.hpp"
 
 using namespace mapf;

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "io/graphml.hpp"
-#include "io/grid_problem.hpp"
-#include "io/json.hpp"
-#include "io/plan_io.hpp"
+#include <mapf/io/graphml.hpp>
+#include <mapf/io/grid_problem.hpp>
+#include <mapf/io/json.hpp>
+#include <mapf/io/plan_io.hpp>
 #include "io_test_util.hpp"
 
 using namespace mapf;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "io/shape_spec.hpp"
-#include "shape.hpp"
+#include <mapf/io/shape_spec.hpp>
+#include <mapf/geometry/shape.hpp>
 
 using namespace mapf;
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/grid.hpp"
+#include <mapf/model/grid.hpp>
 
 using namespace mapf;
 

@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "io/graphml.hpp"
-#include "ompl_roadmap.hpp"
-#include "scene.hpp"
-#include "scene_collision.hpp"
-#include "scene_problem.hpp"
+#include <mapf/io/graphml.hpp>
+#include <mapf/roadmaps/ompl_roadmap.hpp>
+#include <mapf/roadmaps/scene.hpp>
+#include <mapf/roadmaps/scene_collision.hpp>
+#include <mapf/roadmaps/scene_problem.hpp>
 #include "tool_runner.hpp"
-#include "util/input_error.hpp"
+#include <mapf/util/input_error.hpp>
 
 namespace mapf::roadmaps {
 namespace {

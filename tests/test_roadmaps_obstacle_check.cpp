@@ -2,9 +2,9 @@
 // obstacles, touching allowed, bounds, the agent's own shape rather than its bounding disc.
 #include <gtest/gtest.h>
 
-#include "obstacle_check.hpp"
-#include "scene.hpp"
-#include "scene_collision.hpp"
+#include <mapf/roadmaps/obstacle_check.hpp>
+#include <mapf/roadmaps/scene.hpp>
+#include <mapf/roadmaps/scene_collision.hpp>
 
 namespace mapf::roadmaps {
 namespace {

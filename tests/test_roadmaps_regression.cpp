@@ -7,14 +7,14 @@
 #include <limits>
 #include <queue>
 
-#include "ccbs_shapes.hpp"
-#include "obstacle_check.hpp"
-#include "ompl_roadmap.hpp"
-#include "scene.hpp"
-#include "scene_problem.hpp"
-#include "solvers/builtin_solvers.hpp"
-#include "solvers/solver.hpp"
-#include "shaped_validation.hpp"
+#include <mapf/geometry/ccbs_shapes.hpp>
+#include <mapf/roadmaps/obstacle_check.hpp>
+#include <mapf/roadmaps/ompl_roadmap.hpp>
+#include <mapf/roadmaps/scene.hpp>
+#include <mapf/roadmaps/scene_problem.hpp>
+#include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/solvers/solver.hpp>
+#include <mapf/geometry/shaped_validation.hpp>
 
 namespace mapf::roadmaps {
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "scene.hpp"
-#include "util/input_error.hpp"
+#include <mapf/roadmaps/scene.hpp>
+#include <mapf/util/input_error.hpp>
 
 namespace mapf::roadmaps {
 namespace {

@@ -7,9 +7,9 @@
 #include <fstream>
 
 #include "commands.hpp"
-#include "io/graphml.hpp"
-#include "io/plan_io.hpp"
-#include "model/problem.hpp"
+#include <mapf/io/graphml.hpp>
+#include <mapf/io/plan_io.hpp>
+#include <mapf/model/problem.hpp>
 #include "tool_runner.hpp"
 
 namespace mapf {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "model/rules.hpp"
+#include <mapf/model/rules.hpp>
 
 using namespace mapf;
 

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "search/constraint_table.hpp"
-#include "search/distance_table.hpp"
-#include "search/mdd.hpp"
-#include "search/space_time_astar.hpp"
+#include <mapf/search/constraint_table.hpp>
+#include <mapf/search/distance_table.hpp>
+#include <mapf/search/mdd.hpp>
+#include <mapf/search/space_time_astar.hpp>
 #include "tiny_grids.hpp"
 
 using namespace mapf;

@@ -6,13 +6,13 @@
 #include <sstream>
 #include <string>
 
-#include "io/grid_problem.hpp"
+#include <mapf/io/grid_problem.hpp>
 #include "plan_check.hpp"
 #include "random_instances.hpp"
-#include "solvers/builtin_solvers.hpp"
-#include "solvers/cbs.hpp"
-#include "solvers/joint_state_search.hpp"
-#include "search/distance_table.hpp"
+#include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/solvers/cbs.hpp>
+#include <mapf/solvers/joint_state_search.hpp>
+#include <mapf/search/distance_table.hpp>
 #include "tiny_grids.hpp"
 
 using namespace mapf;

@@ -8,13 +8,13 @@
 
 #include "plan_check.hpp"
 #include "random_instances.hpp"
-#include "search/distance_table.hpp"
-#include "search/mdd.hpp"
-#include "solvers/builtin_solvers.hpp"
-#include "solvers/cbsh_dependency.hpp"
-#include "solvers/cbsh_triple_dependency.hpp"
-#include "solvers/cbsh_vertex_cover.hpp"
-#include "solvers/solver.hpp"
+#include <mapf/search/distance_table.hpp>
+#include <mapf/search/mdd.hpp>
+#include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/solvers/cbsh_dependency.hpp>
+#include <mapf/solvers/cbsh_triple_dependency.hpp>
+#include <mapf/solvers/cbsh_vertex_cover.hpp>
+#include <mapf/solvers/solver.hpp>
 #include "tiny_grids.hpp"
 
 using namespace mapf;

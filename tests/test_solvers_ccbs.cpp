@@ -5,13 +5,13 @@
 #include <random>
 
 #include "continuous_plan_check.hpp"
-#include "io/ccbs_xml.hpp"
-#include "io/graphml.hpp"
-#include "io/grid_problem.hpp"
-#include "solvers/builtin_solvers.hpp"
-#include "solvers/ccbs.hpp"
-#include "solvers/solver.hpp"
-#include "validate/continuous_validator.hpp"
+#include <mapf/io/ccbs_xml.hpp>
+#include <mapf/io/graphml.hpp>
+#include <mapf/io/grid_problem.hpp>
+#include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/solvers/ccbs.hpp>
+#include <mapf/solvers/solver.hpp>
+#include <mapf/validate/continuous_validator.hpp>
 
 using namespace mapf;
 

@@ -6,12 +6,12 @@
 #include <memory>
 #include <string>
 
-#include "ccbs_shapes.hpp"
-#include "shape.hpp"
-#include "shaped_validation.hpp"
-#include "solvers/builtin_solvers.hpp"
-#include "solvers/solver.hpp"
-#include "timed_pair.hpp"
+#include <mapf/geometry/ccbs_shapes.hpp>
+#include <mapf/geometry/shape.hpp>
+#include <mapf/geometry/shaped_validation.hpp>
+#include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/solvers/solver.hpp>
+#include <mapf/geometry/timed_pair.hpp>
 
 using namespace mapf;
 namespace geo = mapf::geometry;

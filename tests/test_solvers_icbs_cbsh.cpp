@@ -9,18 +9,18 @@
 #include <utility>
 #include <vector>
 
-#include "io/grid_problem.hpp"
+#include <mapf/io/grid_problem.hpp>
 #include "plan_check.hpp"
 #include "random_instances.hpp"
-#include "search/distance_table.hpp"
-#include "search/mdd.hpp"
-#include "solvers/builtin_solvers.hpp"
-#include "solvers/cbs_corridor_reasoning.hpp"
-#include "solvers/cbs_generalized_rectangle.hpp"
-#include "solvers/cbs_rectangle_reasoning.hpp"
-#include "solvers/cbsh_vertex_cover.hpp"
-#include "solvers/joint_state_search.hpp"
-#include "solvers/solver.hpp"
+#include <mapf/search/distance_table.hpp>
+#include <mapf/search/mdd.hpp>
+#include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/solvers/cbs_corridor_reasoning.hpp>
+#include <mapf/solvers/cbs_generalized_rectangle.hpp>
+#include <mapf/solvers/cbs_rectangle_reasoning.hpp>
+#include <mapf/solvers/cbsh_vertex_cover.hpp>
+#include <mapf/solvers/joint_state_search.hpp>
+#include <mapf/solvers/solver.hpp>
 #include "tiny_grids.hpp"
 
 using namespace mapf;

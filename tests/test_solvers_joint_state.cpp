@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "plan_check.hpp"
-#include "solvers/builtin_solvers.hpp"
-#include "solvers/joint_state_search.hpp"
+#include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/solvers/joint_state_search.hpp>
 #include "tiny_grids.hpp"
 
 using namespace mapf;

@@ -8,16 +8,16 @@
 #include <string>
 #include <vector>
 
-#include "grid_footprints.hpp"
+#include <mapf/geometry/grid_footprints.hpp>
 #include "large_agent_oracle.hpp"
-#include "model/plan.hpp"
-#include "search/distance_table.hpp"
-#include "search/footprint_table.hpp"
-#include "search/mdd.hpp"
-#include "shaped_validation.hpp"
-#include "solvers/large_agents.hpp"
-#include "solvers/solver.hpp"
-#include "solvers/builtin_solvers.hpp"
+#include <mapf/model/plan.hpp>
+#include <mapf/search/distance_table.hpp>
+#include <mapf/search/footprint_table.hpp>
+#include <mapf/search/mdd.hpp>
+#include <mapf/geometry/shaped_validation.hpp>
+#include <mapf/solvers/large_agents.hpp>
+#include <mapf/solvers/solver.hpp>
+#include <mapf/solvers/builtin_solvers.hpp>
 #include "tiny_grids.hpp"
 #include "tool_runner.hpp"
 

@@ -4,9 +4,9 @@
 
 #include "plan_check.hpp"
 #include "random_instances.hpp"
-#include "solvers/builtin_solvers.hpp"
-#include "solvers/joint_state_search.hpp"
-#include "solvers/prioritized.hpp"
+#include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/solvers/joint_state_search.hpp>
+#include <mapf/solvers/prioritized.hpp>
 #include "tiny_grids.hpp"
 
 using namespace mapf;

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "model/grid.hpp"
-#include "model/problem.hpp"
-#include "validate/continuous_validator.hpp"
+#include <mapf/model/grid.hpp>
+#include <mapf/model/problem.hpp>
+#include <mapf/validate/continuous_validator.hpp>
 
 using namespace mapf;
 

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "model/grid.hpp"
-#include "model/problem.hpp"
-#include "validate/discrete_validator.hpp"
+#include <mapf/model/grid.hpp>
+#include <mapf/model/problem.hpp>
+#include <mapf/validate/discrete_validator.hpp>
 
 using namespace mapf;
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "io/grid_problem.hpp"
-#include "validate/discrete_validator.hpp"
+#include <mapf/io/grid_problem.hpp>
+#include <mapf/validate/discrete_validator.hpp>
 
 using namespace mapf;
 

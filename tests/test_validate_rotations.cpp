@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "validate/rotation_cycles.hpp"
+#include <mapf/validate/rotation_cycles.hpp>
 
 using namespace mapf;
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "model/problem.hpp"
+#include <mapf/model/problem.hpp>
 
 namespace mapf::test {
 

@@ -14,11 +14,11 @@
 #include "bench_scenarios.hpp"
 #include "bench_table.hpp"
 #include "cli.hpp"
-#include "io/grid_problem.hpp"
-#include "io/movingai.hpp"
-#include "solvers/builtin_solvers.hpp"
-#include "solvers/solver.hpp"
-#include "util/input_error.hpp"
+#include <mapf/io/grid_problem.hpp>
+#include <mapf/io/movingai.hpp>
+#include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/solvers/solver.hpp>
+#include <mapf/util/input_error.hpp>
 
 namespace {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "validate/continuous_validator.hpp"
-#include "validate/discrete_validator.hpp"
+#include <mapf/validate/continuous_validator.hpp>
+#include <mapf/validate/discrete_validator.hpp>
 
 namespace mapf::bench {
 

@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "model/plan.hpp"
-#include "model/problem.hpp"
-#include "solvers/solver.hpp"
+#include <mapf/model/plan.hpp>
+#include <mapf/model/problem.hpp>
+#include <mapf/solvers/solver.hpp>
 
 namespace mapf::bench {
 

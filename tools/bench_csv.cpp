@@ -7,7 +7,7 @@
 #include <fstream>
 #include <tuple>
 
-#include "util/input_error.hpp"
+#include <mapf/util/input_error.hpp>
 
 namespace mapf::bench {
 

@@ -20,8 +20,8 @@
 #include <stdexcept>
 
 #include "bench_check.hpp"
-#include "solvers/solver.hpp"
-#include "util/deadline.hpp"
+#include <mapf/solvers/solver.hpp>
+#include <mapf/util/deadline.hpp>
 
 namespace mapf::bench {
 

@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "model/grid.hpp"
-#include "model/problem.hpp"
-#include "model/rules.hpp"
+#include <mapf/model/grid.hpp>
+#include <mapf/model/problem.hpp>
+#include <mapf/model/rules.hpp>
 
 namespace mapf::bench {
 

@@ -12,9 +12,9 @@
 
 #include "bench_csv.hpp"
 #include "bench_progress.hpp"
-#include "model/grid.hpp"
-#include "model/problem.hpp"
-#include "model/rules.hpp"
+#include <mapf/model/grid.hpp>
+#include <mapf/model/problem.hpp>
+#include <mapf/model/rules.hpp>
 
 namespace mapf::bench {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "bench_csv.hpp"
-#include "util/input_error.hpp"
+#include <mapf/util/input_error.hpp>
 
 namespace mapf::bench {
 

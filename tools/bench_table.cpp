@@ -5,7 +5,7 @@
 #include <memory>
 #include <sstream>
 
-#include "io/movingai.hpp"
+#include <mapf/io/movingai.hpp>
 
 namespace mapf::bench {
 

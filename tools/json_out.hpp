@@ -2,7 +2,7 @@
 // Tiny helpers for the JSON the tool prints (stats objects): one flat object, keys in order.
 #include <string>
 
-#include "io/json.hpp"
+#include <mapf/io/json.hpp>
 
 namespace mapf::cli {
 

@@ -7,10 +7,10 @@
 #include "bench.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
-#include "util/input_error.hpp"
+#include <mapf/util/input_error.hpp>
 #ifdef MAPF_HAVE_GEOMETRY
-#include "ccbs_shapes.hpp"
-#include "grid_footprints.hpp"
+#include <mapf/geometry/ccbs_shapes.hpp>
+#include <mapf/geometry/grid_footprints.hpp>
 #endif
 
 namespace {

@@ -3,13 +3,13 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "io/ccbs_xml.hpp"
-#include "io/graphml.hpp"
-#include "io/grid_problem.hpp"
-#include "io/instance.hpp"
-#include "io/shape_spec.hpp"
-#include "ompl_roadmap.hpp"
-#include "scene_problem.hpp"
+#include <mapf/io/ccbs_xml.hpp>
+#include <mapf/io/graphml.hpp>
+#include <mapf/io/grid_problem.hpp>
+#include <mapf/io/instance.hpp>
+#include <mapf/io/shape_spec.hpp>
+#include <mapf/roadmaps/ompl_roadmap.hpp>
+#include <mapf/roadmaps/scene_problem.hpp>
 
 namespace mapf::cli {
 

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "cli.hpp"
-#include "model/problem.hpp"
-#include "scene.hpp"
+#include <mapf/model/problem.hpp>
+#include <mapf/roadmaps/scene.hpp>
 
 namespace mapf::cli {
 

@@ -5,13 +5,13 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
-#include "io/graphml.hpp"
-#include "io/grid_problem.hpp"
-#include "io/movingai.hpp"
-#include "io/plan_io.hpp"
+#include <mapf/io/graphml.hpp>
+#include <mapf/io/grid_problem.hpp>
+#include <mapf/io/movingai.hpp>
+#include <mapf/io/plan_io.hpp>
 #include "problem_options.hpp"
-#include "render_svg.hpp"
-#include "scene_problem.hpp"
+#include <mapf/roadmaps/render_svg.hpp>
+#include <mapf/roadmaps/scene_problem.hpp>
 
 namespace mapf::cli {
 

@@ -4,9 +4,9 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
-#include "io/graphml.hpp"
-#include "ompl_roadmap.hpp"
-#include "scene.hpp"
+#include <mapf/io/graphml.hpp>
+#include <mapf/roadmaps/ompl_roadmap.hpp>
+#include <mapf/roadmaps/scene.hpp>
 
 namespace mapf::cli {
 

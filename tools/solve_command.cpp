@@ -6,12 +6,12 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
-#include "io/ccbs_xml.hpp"
-#include "io/plan_io.hpp"
+#include <mapf/io/ccbs_xml.hpp>
+#include <mapf/io/plan_io.hpp>
 #include "json_out.hpp"
 #include "problem_options.hpp"
-#include "solvers/builtin_solvers.hpp"
-#include "solvers/solver.hpp"
+#include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/solvers/solver.hpp>
 
 namespace mapf::cli {
 

@@ -3,12 +3,12 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
-#include "io/plan_io.hpp"
-#include "obstacle_check.hpp"
+#include <mapf/io/plan_io.hpp>
+#include <mapf/roadmaps/obstacle_check.hpp>
 #include "problem_options.hpp"
-#include "shaped_validation.hpp"
-#include "validate/continuous_validator.hpp"
-#include "validate/discrete_validator.hpp"
+#include <mapf/geometry/shaped_validation.hpp>
+#include <mapf/validate/continuous_validator.hpp>
+#include <mapf/validate/discrete_validator.hpp>
 
 namespace mapf::cli {
 

@@ -1,0 +1,95 @@
+#pragma once
+// The XML files of Continuous-CBS (PathPlanning/Continuous-CBS; Andreychuk et al.):
+// - grid map:  <root><map><width>W</width><height>H</height><grid><row>0 1 0 ...</row>...
+//              (1 = obstacle; rows are also written without spaces, e.g. "0010");
+//   roadmaps are GraphML files (read them with io/graphml.hpp);
+// - task:      <root><agent start_i= start_j= goal_i= goal_j=/>...  on grids (i = row,
+//              j = column), <agent start_id= goal_id=/> on roadmaps (and on grids, where
+//              id = i * width + j); a log file (task + <log>) is also a task file;
+// - config:    <root><algorithm><use_cardinal/>... (see CcbsConfig);
+// - log:       the task's agents followed by <log><summary time= flowtime= makespan=/> and
+//              per agent <agent number=><path duration=><section number= start_i= start_j=
+//              goal_i= goal_j= duration=/>...; on roadmaps start_i/start_j are the node's x, y.
+// Every reader throws InputError(file, line, ...) on malformed input.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <mapf/model/grid.hpp>
+#include <mapf/model/grid_map.hpp>
+#include <mapf/model/plan.hpp>
+#include <mapf/model/problem.hpp>
+
+namespace mapf {
+
+/// Continuous-CBS's default agent radius (its CN_AGENT_SIZE).
+inline double ccbsDefaultAgentSize() { return std::sqrt(2.0) / 4.0; }
+
+/// Reads a grid map XML into a GridMap (cell (x = j, y = i)).
+GridMap readCcbsMap(const std::string& path);
+
+/// True when the file's root element is <root> (a grid map), false for anything else
+/// (e.g. <graphml>, a roadmap). Throws InputError when the file is not well-formed XML.
+bool isCcbsGridMap(const std::string& path);
+
+/// One <agent> of a task file, as written: grid cells (i, j) and/or vertex ids.
+struct CcbsTask {
+  bool hasCells = false, hasIds = false;
+  int startI = 0, startJ = 0, goalI = 0, goalJ = 0;
+  int startId = -1, goalId = -1;
+  int line = 0;
+};
+std::vector<CcbsTask> readCcbsTasks(const std::string& path);
+
+/// Agents of a task file on a grid: the first `numAgents` (all when < 0), with the given
+/// radius and speed 1. Throws InputError naming the line of a start or goal that is outside
+/// the map or blocked, or when the file has fewer agents than asked for.
+std::vector<Agent> readCcbsAgents(const std::string& path, const Grid& grid, int numAgents = -1,
+                                  double radius = ccbsDefaultAgentSize());
+/// The same on a roadmap (start_id / goal_id are vertex ids, in the GraphML's node order).
+std::vector<Agent> readCcbsAgents(const std::string& path, const Graph& graph, int numAgents = -1,
+                                  double radius = ccbsDefaultAgentSize());
+
+/// Continuous-CBS's <algorithm> settings. Missing elements keep these defaults (those of
+/// Continuous-CBS's const.h); a value that does not parse is an InputError.
+struct CcbsConfig {
+  bool useCardinal = false;
+  bool useDisjointSplitting = false;
+  int hlhType = 0;        // 0: none, 1: LP (simplex), 2: greedy disjoint conflicts
+  int connectedness = 2;  // k of the 2^k neighbourhood: 2, 3, 4 or 5
+  double focalWeight = 1.0;
+  double agentSize = ccbsDefaultAgentSize();  // the agents' radius; any value >= 0 (upstream
+                                              // accepts only up to 0.5)
+  double timelimit = 30;                      // seconds; <= 0 in the file: unlimited (+inf)
+  double precision = 1e-6;
+
+  int neighborhood() const { return 1 << connectedness; }  // 4, 8, 16 or 32
+};
+CcbsConfig readCcbsConfig(const std::string& path);
+
+/// Grid problem from Continuous-CBS files: map + task (first numAgents) with the config's
+/// connectedness and agent size.
+Problem loadCcbsGridProblem(const std::string& mapPath, const std::string& taskPath,
+                            int numAgents = -1, const CcbsConfig& config = {});
+
+/// Continuous-CBS's log of a solved plan. Each agent's path ends at its final arrival at the
+/// target (later waits are dropped); consecutive waits are one section. time = runtime in
+/// seconds; flowtime = sum of the path durations; makespan = the largest.
+/// Like Continuous-CBS, the log starts with a copy of the task file when `taskPath` is given
+/// (an old <log> in it is replaced); otherwise the agents are written from the problem.
+std::string ccbsLogText(const Problem& problem, const Plan& plan, double runtimeSeconds,
+                        const std::string& taskPath = "");
+void writeCcbsLog(const std::string& path, const Problem& problem, const Plan& plan,
+                  double runtimeSeconds, const std::string& taskPath = "");
+
+/// What a Continuous-CBS log says: its summary and, per agent, the path as a Plan of the
+/// problem (sections' positions resolved to vertices: cells on grids, the vertex at those
+/// coordinates on roadmaps).
+struct CcbsLog {
+  double time = 0, flowtime = 0, makespan = 0;
+  std::vector<double> durations;  // per agent, the path's duration attribute
+  Plan plan;
+};
+CcbsLog readCcbsLog(const std::string& path, const Problem& problem);
+
+}  // namespace mapf

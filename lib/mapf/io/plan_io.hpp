@@ -1,0 +1,46 @@
+#pragma once
+// Plan files.
+// (a) mapf's JSON plan: {"agents": [{"id": 0, "path": [{"t": 0, "x": 3, "y": 5}, ...]}, ...]}
+//     x = column, y = row on grids; on roadmaps "v" (vertex id) and/or x, y (z in 3D).
+//     Discrete plans have one entry per time step; continuous plans carry real t.
+// (b) the LaCAM / mapf-visualizer text format: optional key=value header lines, a
+//     "solution=" line, then "t:(x,y),(x,y),...," per time step (x = column).
+// readPlan() recognises the format by content.
+//
+// Reading rules:
+// - JSON: every agent of the problem appears exactly once, by "id", in any order. A path is
+//   a non-empty list of waypoints {"t", "x", "y"[, "z"], "v"}: t starts at 0 and never
+//   decreases (equal times are kept for the validator to judge, e.g. a zero-length edge);
+//   a position is "v", or x, y (z on 3D roadmaps), or both, which must then agree. On grids
+//   x, y is a passable cell; on roadmaps it must be a vertex's coordinates (give "v" where
+//   vertices coincide). Unknown keys in agents and waypoints are errors; other top-level
+//   keys are annotations and are ignored.
+// - Text: header lines need '='; "agents=" must match the problem and "solved=0" is an
+//   error. Files that start directly with "0:(x,y),..." (pypibt) are read too. Each step
+//   line has exactly one position per agent; step numbers count 0, 1, 2, ... On roadmaps
+//   positions are vertex coordinates.
+#include <string>
+
+#include <mapf/model/plan.hpp>
+#include <mapf/model/problem.hpp>
+
+namespace mapf {
+
+/// Reads a plan for `problem` (positions are resolved to its vertices). Throws InputError
+/// (file:line) on malformed files or positions that are not vertices of the graph.
+Plan readPlan(const std::string& path, const Problem& problem);
+
+/// Writes mapf's JSON plan, one agent per line: "t", "x", "y" on grids; "t", "x", "y"[, "z"],
+/// "v" on roadmaps; integral times as integers, others at round-trip precision.
+/// Throws std::invalid_argument when the plan does not fit the problem.
+void writeJsonPlan(const std::string& path, const Problem& problem, const Plan& plan);
+std::string jsonPlanText(const Problem& problem, const Plan& plan);
+
+/// Writes the LaCAM text format (grids and discrete plans only); header keys are
+/// agents=, map_file=, solver=, solved=, soc=, makespan=, comp_time= (ms). Paths that end
+/// early are padded with their last vertex (stay at target). Throws std::invalid_argument
+/// on roadmaps or when the plan does not fit the problem.
+void writeLacamPlan(const std::string& path, const Problem& problem, const DiscretePlan& plan,
+                    const std::string& solverName, double compTimeMs);
+
+}  // namespace mapf

@@ -1,0 +1,24 @@
+#include <mapf/model/problem.hpp>
+
+namespace mapf {
+
+Problem makeGridProblem(std::shared_ptr<const Grid> grid, std::vector<Agent> agents, Rules rules) {
+  Problem p;
+  p.graph = std::shared_ptr<const Graph>(grid, &grid->graph());  // aliasing: shares ownership
+  p.grid = std::move(grid);
+  p.agents = std::move(agents);
+  p.rules = rules;
+  p.mapName = p.grid->map().name();
+  return p;
+}
+
+Problem makeGraphProblem(std::shared_ptr<const Graph> graph, std::vector<Agent> agents,
+                         Rules rules) {
+  Problem p;
+  p.graph = std::move(graph);
+  p.agents = std::move(agents);
+  p.rules = rules;
+  return p;
+}
+
+}  // namespace mapf

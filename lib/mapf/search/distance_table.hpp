@@ -1,0 +1,27 @@
+#pragma once
+// Per-agent heuristic of the space-time searches: the number of steps from every vertex to the
+// agent's target, by a reverse breadth-first search (exact on the graph without other agents).
+#include <limits>
+#include <vector>
+
+#include <mapf/search/step_graph.hpp>
+
+namespace mapf {
+
+constexpr int kUnreachable = std::numeric_limits<int>::max() / 4;
+
+/// Steps from every vertex to `target` (kUnreachable where no path leads to it).
+std::vector<int> stepsToTarget(const StepGraph& g, VertexId target);
+
+/// One table per target, for all agents of a problem.
+class DistanceTable {
+ public:
+  DistanceTable(const StepGraph& g, const std::vector<VertexId>& targets);
+  const std::vector<int>& toTarget(int agent) const { return tables_[agent]; }
+  int steps(int agent, VertexId v) const { return tables_[agent][v]; }
+
+ private:
+  std::vector<std::vector<int>> tables_;
+};
+
+}  // namespace mapf

@@ -1,0 +1,780 @@
+#include <mapf/solvers/ccbs.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <deque>
+#include <cmath>
+#include <memory>
+#include <queue>
+#include <string>
+#include <vector>
+
+#include <mapf/continuous/agent_graph.hpp>
+#include <mapf/continuous/conflicts.hpp>
+#include <mapf/continuous/disc_motion.hpp>
+#include <mapf/continuous/pair_geometry.hpp>
+#include <mapf/continuous/sipp.hpp>
+
+namespace mapf {
+
+namespace {
+
+constexpr double kCostEps = 1e-9;  // cost increases below this count as none
+// Conflicts are detected between discs this much smaller than the ones the constraints are
+// computed for. A split delays an agent until the discs just touch; without the slack,
+// rounding in the next detection can see that contact as an overlap of 1e-15 and split
+// again on it (chains of zero-gain nodes, common when delays are whole multiples of 2r).
+// It accepts overlaps up to 2 * kDetectionSlack deep, far below the validator's 1e-9.
+constexpr double kDetectionSlack = 1e-10;
+
+struct CcbsOptions {
+  bool disjointSplitting = true;
+  bool cardinal = true;
+  bool heuristic = true;
+  bool bypass = true;
+  bool targetSplits = true;
+  bool fullDelay = true;
+  bool swapSplits = false;
+  bool linger = false;
+  double precision = 0;
+};
+
+// A conflict of a node with its split and, once classified, both children's replans.
+struct ConflictEntry {
+  MotionConflict conflict;
+  bool classified = false;
+  ConflictSplit split;
+  // Agent i under C_i, agent j under C_j; shared by the children that inherit the entry.
+  std::shared_ptr<const SippResult> planI, planJ;
+  double deltaI = 0, deltaJ = 0;  // cost increases; +inf when the child has no path
+};
+
+struct Node {
+  int parent = -1;
+  int agent = -1;  // the agent replanned in this node (-1 at the root)
+  std::vector<AgentConstraint> negatives;
+  std::vector<AgentConstraint> landmarks;  // positive (move) constraints
+  TimedPath path;
+  double pathCost = 0;
+  double cost = 0;  // sum of costs or makespan of the node's plan
+  double lb = 0;    // lower bound on the cost of every solution below this node
+  bool classified = false;
+  std::vector<ConflictEntry> conflicts;
+  // Bypasses adopted at this node (ICBS): equal-cost paths with fewer conflicts that replace
+  // an agent's path here; they satisfy the node's constraints, so its subtree is unchanged.
+  std::deque<std::pair<int, SippResult>> bypasses;
+};
+
+struct OpenItem {
+  double lb;
+  int numConflicts;
+  int id;
+  bool operator<(const OpenItem& o) const {  // priority_queue: "less" = popped later
+    if (lb != o.lb) return lb > o.lb;
+    if (numConflicts != o.numConflicts) return numConflicts > o.numConflicts;
+    return id < o.id;
+  }
+};
+
+class CcbsSearch {
+ public:
+  CcbsSearch(const Problem& p, const CcbsOptions& o, const Deadline& d)
+      : problem_(p), opt_(o), deadline_(d), n_(p.numAgents()) {}
+
+  SolveResult run();
+
+ private:
+  bool makespan() const { return problem_.rules.objective == Objective::Makespan; }
+  double radius(int a) const { return problem_.agents[a].radius; }
+  // The radius used for conflicts: a point agent (radius 0, or below kPointAgentRadius)
+  // counts as a disc of kPointAgentRadius, so that two points that would coincide are seen
+  // as conflicting (the disc predicate alone never fires for radius 0). The usable subgraph
+  // keeps radius(a).
+  double conflictRadius(int a) const { return std::max(radius(a), kPointAgentRadius); }
+  double planCost(const std::vector<double>& costs) const {
+    double c = 0;
+    for (double x : costs) c = makespan() ? std::max(c, x) : c + x;
+    return c;
+  }
+  void gatherPaths(int id, std::vector<const TimedPath*>& paths, std::vector<double>& costs) const;
+  AgentConstraints gatherConstraints(int id, int agent) const;
+  SippResult lowLevel(int agent, const AgentConstraints& c);
+  std::vector<ConflictEntry> conflictsWith(int agent, const std::vector<const TimedPath*>& paths);
+  // A new conflict entry; its split is the swap split when that applies (it needs the paths).
+  ConflictEntry entryOf(const MotionConflict& c, const TimedPath& pi, const TimedPath& pj) const;
+  // The number of agents `agent` conflicts with, counted up to `limit` (then it stops).
+  int countConflicts(int agent, const std::vector<const TimedPath*>& paths, int limit);
+  // Classifies every conflict of node `id`; false on timeout. Sets `dead` when a conflict
+  // has no feasible child.
+  bool classify(int id, const std::vector<double>& costs, bool& dead);
+  // Replans both agents of e under its split (first choosing between the midpoint and the
+  // full-delay move/wait split); false on timeout.
+  bool replanChildren(int id, ConflictEntry& e);
+  std::shared_ptr<const SippResult> replan(int id, const AgentConstraint& extra);
+  double heuristic(const Node& node) const;
+  bool tryBypass(int id, std::vector<const TimedPath*>& paths, const std::vector<double>& costs);
+  bool ensureSplit(int id, ConflictEntry& e);
+  void addChild(int parent, int agent, const AgentConstraint& neg, const AgentConstraint* landmark,
+                const SippResult& plan, const std::vector<const TimedPath*>& paths,
+                const std::vector<double>& costs);
+
+  const Problem& problem_;
+  CcbsOptions opt_;
+  const Deadline& deadline_;
+  int n_;
+  std::unique_ptr<PairGeometry> geometry_;  // discs (closed form) or shapes (geometry/)
+  // Discs: the same radii less kDetectionSlack, for conflict detection only (see run()).
+  std::unique_ptr<PairGeometry> detectionGeometry_;
+  const PairGeometry& detection() const {
+    return detectionGeometry_ ? *detectionGeometry_ : *geometry_;
+  }
+  bool buildGeometry(std::string& error);
+  // Whether agents a and b, resting at pa and pb, overlap.
+  bool overlapAt(int a, VertexId pa, int b, VertexId pb) const;
+  std::vector<std::unique_ptr<AgentGraph>> graphs_;  // one per distinct footprint
+  std::vector<std::string> graphKeys_;
+  std::vector<std::unique_ptr<Sipp>> sipps_;
+  std::vector<int> graphOf_;
+  std::vector<std::vector<double>> dist_;
+  std::deque<Node> nodes_;  // a deque: children keep pointers to their parents' paths
+  std::vector<TimedPath> rootPaths_;
+  std::vector<double> rootCosts_;
+  std::priority_queue<OpenItem> open_;
+  SolveStats stats_;
+  bool timedOut_ = false;
+};
+
+void CcbsSearch::gatherPaths(int id, std::vector<const TimedPath*>& paths,
+                             std::vector<double>& costs) const {
+  paths.assign(n_, nullptr);
+  costs.assign(n_, 0);
+  int left = n_;
+  for (int k = id; k >= 0 && left > 0; k = nodes_[k].parent) {
+    const Node& nd = nodes_[k];
+    for (auto it = nd.bypasses.rbegin(); it != nd.bypasses.rend(); ++it)
+      if (!paths[it->first]) {
+        paths[it->first] = &it->second.path;
+        costs[it->first] = it->second.cost;
+        --left;
+      }
+    if (nd.agent >= 0) {
+      if (!paths[nd.agent]) {
+        paths[nd.agent] = &nd.path;
+        costs[nd.agent] = nd.pathCost;
+        --left;
+      }
+    }
+  }
+  for (int a = 0; a < n_; ++a)
+    if (!paths[a]) {
+      paths[a] = &rootPaths_[a];
+      costs[a] = rootCosts_[a];
+    }
+}
+
+namespace {
+bool sameMove(const MoveConstraint& a, const MoveConstraint& b) {
+  return a.from == b.from && a.to == b.to;
+}
+bool within(const MoveConstraint& inner, const MoveConstraint& outer) {
+  return outer.t1 <= inner.t1 && inner.t2 <= outer.t2;
+}
+// A landmark whose window holds another landmark's window of the same move is implied by
+// it (a start in the inner window is a start in the outer one), so it is dropped; SIPP then
+// sees pairwise disjoint windows, which disjoint splitting keeps (see run()).
+void dropImpliedLandmarks(std::vector<MoveConstraint>& ls) {
+  std::vector<MoveConstraint> kept;
+  for (size_t a = 0; a < ls.size(); ++a) {
+    bool implied = false;
+    for (size_t b = 0; b < ls.size() && !implied; ++b)
+      if (b != a && sameMove(ls[a], ls[b]) && within(ls[b], ls[a]) &&
+          (!within(ls[a], ls[b]) || b < a))  // equal windows: keep the first
+        implied = true;
+    if (!implied) kept.push_back(ls[a]);
+  }
+  ls.swap(kept);
+}
+}  // namespace
+
+AgentConstraints CcbsSearch::gatherConstraints(int id, int agent) const {
+  AgentConstraints c;
+  for (int k = id; k >= 0; k = nodes_[k].parent) {
+    for (const AgentConstraint& x : nodes_[k].negatives)
+      if (x.agent == agent) {
+        if (x.isTarget)
+          c.finalArrivalFrom = std::max(c.finalArrivalFrom, x.finalArrivalFrom);
+        else if (x.isMove)
+          c.moves.push_back(x.move);
+        else
+          c.vertices.push_back(x.vertex);
+      }
+    for (const AgentConstraint& x : nodes_[k].landmarks)
+      if (x.agent == agent) c.landmarks.push_back(x.move);
+  }
+  dropImpliedLandmarks(c.landmarks);
+  return c;
+}
+
+SippResult CcbsSearch::lowLevel(int agent, const AgentConstraints& c) {
+  const Agent& a = problem_.agents[agent];
+  SippResult r = sipps_[graphOf_[agent]]->plan(a.start, a.goal, a.speed, dist_[agent], c, deadline_);
+  ++stats_.lowLevelSearches;
+  stats_.lowLevelExpanded += r.expanded;
+  if (r.status == SippResult::Status::Timeout) timedOut_ = true;
+  return r;
+}
+
+std::vector<ConflictEntry> CcbsSearch::conflictsWith(int agent,
+                                                     const std::vector<const TimedPath*>& paths) {
+  std::vector<ConflictEntry> out;
+  for (int b = 0; b < n_; ++b) {
+    if (b == agent) continue;
+    const int i = std::min(agent, b), j = std::max(agent, b);
+    auto c = firstConflict(i, *paths[i], j, *paths[j], problem_.g(), detection());
+    if (c) out.push_back(entryOf(*c, *paths[i], *paths[j]));
+  }
+  return out;
+}
+
+ConflictEntry CcbsSearch::entryOf(const MotionConflict& c, const TimedPath& pi,
+                                  const TimedPath& pj) const {
+  ConflictEntry e;
+  e.conflict = c;
+  if (opt_.swapSplits) e.split = swapSplit(c, pi, pj, problem_.g(), *geometry_);
+  return e;
+}
+
+int CcbsSearch::countConflicts(int agent, const std::vector<const TimedPath*>& paths, int limit) {
+  int count = 0;
+  for (int b = 0; b < n_ && count < limit; ++b) {
+    if (b == agent) continue;
+    const int i = std::min(agent, b), j = std::max(agent, b);
+    if (firstConflict(i, *paths[i], j, *paths[j], problem_.g(), detection())) ++count;
+  }
+  return count;
+}
+
+bool CcbsSearch::ensureSplit(int id, ConflictEntry& e) {
+  if (e.split.ok) return true;
+  double bias = 0.5;
+  const MotionConflict& c = e.conflict;
+  if (c.si.isMove() != c.sj.isMove()) {
+    // Chains of move/wait splits converge geometrically; when this conflict continues one
+    // (the mover starts exactly where an earlier constraint on that move ends, or the waiter
+    // leaves exactly where an earlier vacate constraint begins), split far along it.
+    const bool iMoves = c.si.isMove();
+    const int m = iMoves ? c.i : c.j, w = iMoves ? c.j : c.i;
+    const TimedSegment& sm = iMoves ? c.si : c.sj;
+    const TimedSegment& sw = iMoves ? c.sj : c.si;
+    bool moverChain = false, waiterChain = false;
+    for (int k = id; k >= 0; k = nodes_[k].parent)
+      for (const AgentConstraint& x : nodes_[k].negatives) {
+        if (x.agent == m && x.isMove && x.move.from == sm.from && x.move.to == sm.to &&
+            x.move.t2 == sm.t0)
+          moverChain = true;
+        if (x.agent == w && !x.isMove && x.vertex.v == sw.from && x.vertex.t1 == sw.t1)
+          waiterChain = true;
+      }
+    if (moverChain != waiterChain) bias = moverChain ? 0.97 : 0.03;
+  }
+  e.split = splitConflict(c, problem_.g(), *geometry_, opt_.precision, bias, opt_.targetSplits,
+                          opt_.linger);
+  return e.split.ok;
+}
+
+namespace {
+void addConstraint(AgentConstraints& c, const AgentConstraint& x) {
+  if (x.isTarget)
+    c.finalArrivalFrom = std::max(c.finalArrivalFrom, x.finalArrivalFrom);
+  else if (x.isMove)
+    c.moves.push_back(x.move);
+  else
+    c.vertices.push_back(x.vertex);
+}
+double planDelta(const SippResult& r, double oldCost) {
+  return r.status == SippResult::Status::Found ? std::max(0.0, r.cost - oldCost) : kInf;
+}
+}  // namespace
+
+std::shared_ptr<const SippResult> CcbsSearch::replan(int id, const AgentConstraint& extra) {
+  AgentConstraints c = gatherConstraints(id, extra.agent);
+  addConstraint(c, extra);
+  return std::make_shared<const SippResult>(lowLevel(extra.agent, c));
+}
+
+bool CcbsSearch::replanChildren(int id, ConflictEntry& e) {
+  if (opt_.fullDelay && !e.split.target && !e.split.swap) {
+    const ConflictSplit full = fullDelaySplit(e.conflict, problem_.g(), *geometry_);
+    if (full.ok) {
+      // The full-delay split dominates the midpoint one when the waiter's replan under its
+      // weaker vacate constraint also respects the midpoint's: same waiter child cost, a
+      // mover child at least as costly.
+      const bool waiterIsI = !full.ci.isMove;
+      const AgentConstraint& midVacate = waiterIsI ? e.split.ci : e.split.cj;
+      auto waiter = replan(id, waiterIsI ? full.ci : full.cj);
+      if (timedOut_) return false;
+      if (waiter->status != SippResult::Status::Found || respects(waiter->path, midVacate.vertex)) {
+        e.split = full;
+        auto mover = replan(id, waiterIsI ? full.cj : full.ci);
+        if (timedOut_) return false;
+        e.planI = waiterIsI ? waiter : mover;
+        e.planJ = waiterIsI ? mover : waiter;
+        return true;
+      }
+    }
+  }
+  e.planI = replan(id, e.split.ci);
+  if (timedOut_) return false;
+  e.planJ = replan(id, e.split.cj);
+  return !timedOut_;
+}
+
+bool CcbsSearch::classify(int id, const std::vector<double>& costs, bool& dead) {
+  dead = false;
+  for (ConflictEntry& e : nodes_[id].conflicts) {
+    if (e.classified) continue;
+    if (!ensureSplit(id, e)) continue;
+    if (!replanChildren(id, e)) return false;
+    const int i = e.conflict.i, j = e.conflict.j;
+    e.deltaI = planDelta(*e.planI, costs[i]);
+    e.deltaJ = planDelta(*e.planJ, costs[j]);
+    e.classified = true;
+    if (e.deltaI == kInf && e.deltaJ == kInf) dead = true;
+  }
+  nodes_[id].classified = true;
+  return true;
+}
+
+double CcbsSearch::heuristic(const Node& node) const {
+  if (!opt_.heuristic || makespan()) return 0;
+  // Greedy matching on the cardinal-conflict graph, heaviest edges first.
+  std::vector<std::pair<double, std::pair<int, int>>> edges;
+  for (const ConflictEntry& e : node.conflicts)
+    if (e.classified && e.deltaI > kCostEps && e.deltaJ > kCostEps)
+      edges.push_back({std::min(e.deltaI, e.deltaJ), {e.conflict.i, e.conflict.j}});
+  std::sort(edges.begin(), edges.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<char> used(n_, 0);
+  double h = 0;
+  for (const auto& [w, ij] : edges) {
+    if (used[ij.first] || used[ij.second]) continue;
+    used[ij.first] = used[ij.second] = 1;
+    h += w;
+  }
+  return h;
+}
+
+void CcbsSearch::addChild(int parent, int agent, const AgentConstraint& neg,
+                          const AgentConstraint* landmark, const SippResult& plan,
+                          const std::vector<const TimedPath*>& paths,
+                          const std::vector<double>& costs) {
+  if (plan.status != SippResult::Status::Found) return;
+  Node child;
+  child.parent = parent;
+  child.agent = agent;
+  child.negatives.push_back(neg);
+  if (landmark) child.landmarks.push_back(*landmark);
+  child.path = plan.path;
+  child.pathCost = plan.cost;
+  std::vector<double> childCosts = costs;
+  childCosts[agent] = child.pathCost;
+  child.cost = planCost(childCosts);
+  child.lb = std::max(nodes_[parent].lb, child.cost);
+  // Conflicts of agents whose paths and constraints did not change keep their
+  // classification (the same replans would result).
+  const int fixedAgent = landmark ? landmark->agent : -1;
+  for (const ConflictEntry& e : nodes_[parent].conflicts)
+    if (e.conflict.i != agent && e.conflict.j != agent) {
+      if (e.conflict.i != fixedAgent && e.conflict.j != fixedAgent) {
+        child.conflicts.push_back(e);
+      } else {
+        ConflictEntry copy;
+        copy.conflict = e.conflict;
+        child.conflicts.push_back(std::move(copy));
+      }
+    }
+  std::vector<const TimedPath*> childPaths = paths;
+  childPaths[agent] = &child.path;
+  for (ConflictEntry& e : conflictsWith(agent, childPaths)) child.conflicts.push_back(std::move(e));
+  const int id = static_cast<int>(nodes_.size());
+  open_.push({child.lb, static_cast<int>(child.conflicts.size()), id});
+  nodes_.push_back(std::move(child));
+  ++stats_.generated;
+}
+
+// Adopts, for the first classified conflict whose replan of one agent costs nothing more,
+// that path when it has fewer conflicts than the agent's current one. True when adopted
+// (the node's conflicts are then recomputed for that agent and it must be classified again).
+bool CcbsSearch::tryBypass(int id, std::vector<const TimedPath*>& paths,
+                           const std::vector<double>& costs) {
+  Node& node = nodes_[id];
+  for (ConflictEntry& e : node.conflicts) {
+    if (!e.classified) continue;
+    for (int side = 0; side < 2; ++side) {
+      const SippResult& plan = side == 0 ? *e.planI : *e.planJ;
+      const int a = side == 0 ? e.conflict.i : e.conflict.j;
+      if (plan.status != SippResult::Status::Found || plan.cost > costs[a]) continue;
+      int current = 0;
+      for (const ConflictEntry& f : node.conflicts)
+        current += f.conflict.i == a || f.conflict.j == a ? 1 : 0;
+      std::vector<const TimedPath*> trial = paths;
+      trial[a] = &plan.path;
+      if (countConflicts(a, trial, current) >= current) continue;
+      std::vector<ConflictEntry> mine = conflictsWith(a, trial);
+      // Adopt: keep the other agents' conflicts with their classification (their replans
+      // depend only on their own constraints, which are unchanged), replace a's.
+      std::vector<ConflictEntry> next;
+      for (ConflictEntry& f : node.conflicts)
+        if (f.conflict.i != a && f.conflict.j != a) next.push_back(std::move(f));
+      for (ConflictEntry& f : mine) next.push_back(std::move(f));
+      node.bypasses.emplace_back(a, plan);
+      node.conflicts = std::move(next);
+      node.classified = false;
+      std::vector<double> newCosts = costs;
+      newCosts[a] = node.bypasses.back().second.cost;
+      node.cost = planCost(newCosts);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool CcbsSearch::buildGeometry(std::string& error) {
+  std::vector<double> radii(n_);
+  bool shaped = false;
+  for (int a = 0; a < n_; ++a) {
+    radii[a] = conflictRadius(a);
+    shaped = shaped || !problem_.agents[a].shape.empty();
+  }
+  if (!shaped) {
+    std::vector<double> detect = radii;
+    for (double& r : detect) r = std::max(0.0, r - kDetectionSlack);
+    detectionGeometry_ = std::make_unique<DiscPairGeometry>(std::move(detect));
+    geometry_ = std::make_unique<DiscPairGeometry>(std::move(radii));
+    return true;
+  }
+  const ShapedGeometryFactory* factory = shapedGeometryFactory();
+  if (!factory) {
+    error = "ccbs: shaped agents need the geometry module (mapf::geometry::registerCcbsShapes)";
+    return false;
+  }
+  try {
+    geometry_ = (*factory)(problem_, radii);
+  } catch (const std::exception& ex) {
+    error = std::string("ccbs: ") + ex.what();
+    return false;
+  }
+  return true;
+}
+
+bool CcbsSearch::overlapAt(int a, VertexId pa, int b, VertexId pb) const {
+  const Point& x = problem_.g().position(pa);
+  const Point& y = problem_.g().position(pb);
+  return !geometry_
+              ->collisionInterval(a, DiscMotion::wait({x.x, x.y, x.z}, 0, 1, 0), b,
+                                  DiscMotion::wait({y.x, y.y, y.z}, 0, 1, 0))
+              .empty();
+}
+
+SolveResult CcbsSearch::run() {
+  SolveResult res;
+  const Graph& g = problem_.g();
+  if (!buildGeometry(res.message)) {
+    res.status = SolveStatus::Error;
+    return res;
+  }
+  // Usable subgraphs, one per footprint (discs: by radius; shapes: by the geometry's key),
+  // and per-agent exact heuristics.
+  graphOf_.assign(n_, -1);
+  for (int a = 0; a < n_; ++a) {
+    const bool shaped = !problem_.agents[a].shape.empty();
+    std::string key;
+    if (shaped) {
+      key = geometry_->footprintKey(a);
+    } else {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "radius %.17g", radius(a));
+      key = buf;
+    }
+    for (size_t k = 0; k < graphKeys_.size(); ++k)
+      if (graphKeys_[k] == key) graphOf_[a] = static_cast<int>(k);
+    if (graphOf_[a] < 0) {
+      graphOf_[a] = static_cast<int>(graphs_.size());
+      graphKeys_.push_back(key);
+      if (shaped) {
+        const PairGeometry& geo = *geometry_;
+        const GridMap* map = problem_.grid ? &problem_.grid->map() : nullptr;
+        graphs_.push_back(std::make_unique<AgentGraph>(
+            problem_, [&geo, map, a](Cell u, Cell v) { return geo.footprintClear(a, *map, u, v); },
+            radius(a)));
+      } else {
+        graphs_.push_back(std::make_unique<AgentGraph>(problem_, radius(a)));
+      }
+      sipps_.push_back(std::make_unique<Sipp>(*graphs_.back()));
+    }
+    const Agent& ag = problem_.agents[a];
+    dist_.push_back(graphs_[graphOf_[a]]->distancesTo(ag.goal));
+    if (!(dist_[a][ag.start] < kInf)) {
+      res.status = SolveStatus::Infeasible;
+      res.message = "agent " + std::to_string(a) + " cannot reach its target with " +
+                    (shaped ? "shape " + ag.shape : "radius " + std::to_string(radius(a)));
+      return res;
+    }
+  }
+  // Overlapping sources collide at t = 0; overlapping targets collide forever.
+  for (int a = 0; a < n_; ++a)
+    for (int b = a + 1; b < n_; ++b) {
+      const Agent &A = problem_.agents[a], &B = problem_.agents[b];
+      if (A.start == B.start || overlapAt(a, A.start, b, B.start)) {
+        res.status = SolveStatus::Infeasible;
+        res.message = "agents " + std::to_string(a) + " and " + std::to_string(b) +
+                      " overlap at their sources";
+        return res;
+      }
+      if (A.goal == B.goal || overlapAt(a, A.goal, b, B.goal)) {
+        res.status = SolveStatus::Infeasible;
+        res.message = "agents " + std::to_string(a) + " and " + std::to_string(b) +
+                      " overlap at their targets";
+        return res;
+      }
+    }
+  // Root: independent shortest paths.
+  rootPaths_.resize(n_);
+  rootCosts_.resize(n_);
+  for (int a = 0; a < n_; ++a) {
+    SippResult r = lowLevel(a, {});
+    if (timedOut_) {
+      res.status = SolveStatus::Timeout;
+      res.message = "time limit reached";
+      return res;
+    }
+    if (r.status != SippResult::Status::Found) {
+      res.status = SolveStatus::Infeasible;
+      res.message = "agent " + std::to_string(a) + " has no path";
+      return res;
+    }
+    rootPaths_[a] = std::move(r.path);
+    rootCosts_[a] = r.cost;
+  }
+  {
+    Node root;
+    root.cost = planCost(rootCosts_);
+    root.lb = root.cost;
+    std::vector<const TimedPath*> paths(n_);
+    for (int a = 0; a < n_; ++a) paths[a] = &rootPaths_[a];
+    for (int a = 0; a < n_; ++a)
+      for (int b = a + 1; b < n_; ++b)
+        if (auto c = firstConflict(a, *paths[a], b, *paths[b], g, detection()))
+          root.conflicts.push_back(entryOf(*c, *paths[a], *paths[b]));
+    open_.push({root.lb, static_cast<int>(root.conflicts.size()), 0});
+    nodes_.push_back(std::move(root));
+    ++stats_.generated;
+  }
+
+  std::vector<const TimedPath*> paths;
+  std::vector<double> costs;
+  while (!open_.empty()) {
+    if (deadline_.expired()) timedOut_ = true;
+    if (timedOut_) break;
+    const OpenItem top = open_.top();
+    open_.pop();
+    const int id = top.id;
+    if (top.lb < nodes_[id].lb) continue;  // a stale entry (the node was reinserted)
+    gatherPaths(id, paths, costs);
+    if (nodes_[id].conflicts.empty()) {
+      res.status = SolveStatus::Solved;
+      for (int a = 0; a < n_; ++a) res.plan.paths.push_back(*paths[a]);
+      std::vector<VertexId> goals;
+      for (const Agent& a : problem_.agents) goals.push_back(a.goal);
+      res.costs = timedCosts(res.plan, g, goals);
+      res.stats = stats_;
+      return res;
+    }
+    if ((opt_.cardinal || (opt_.heuristic && !makespan())) && !nodes_[id].classified) {
+      bool dead = false;
+      if (!classify(id, costs, dead)) break;
+      if (dead) continue;  // some conflict cannot be resolved below this node
+      if (opt_.bypass && tryBypass(id, paths, costs)) {
+        open_.push({nodes_[id].lb, static_cast<int>(nodes_[id].conflicts.size()), id});
+        continue;
+      }
+      const double lb = std::max(nodes_[id].lb, nodes_[id].cost + heuristic(nodes_[id]));
+      nodes_[id].lb = lb;
+      if (!open_.empty() && lb > open_.top().lb + kCostEps) {
+        open_.push({lb, top.numConflicts, id});
+        continue;
+      }
+    }
+    ++stats_.expanded;
+    // Choose the conflict: cardinal, then semi-cardinal, then any; within a class the one
+    // whose children gain most (cardinal: the smaller increase; semi: the larger), then the
+    // earliest.
+    std::vector<ConflictEntry>& cs = nodes_[id].conflicts;
+    int best = -1, bestClass = -1;
+    double bestGain = -1;
+    for (int k = 0; k < static_cast<int>(cs.size()); ++k) {
+      int cls = 0;
+      double gain = 0;  // the smaller cost increase of the two children
+      if (opt_.cardinal && cs[k].classified) {
+        cls = (cs[k].deltaI > kCostEps ? 1 : 0) + (cs[k].deltaJ > kCostEps ? 1 : 0);
+        gain = cls == 2 ? std::min(cs[k].deltaI, cs[k].deltaJ) : std::max(cs[k].deltaI, cs[k].deltaJ);
+        if (!(gain < kInf)) gain = 1e300;
+      }
+      if (!ensureSplit(id, cs[k])) continue;
+      const bool better =
+          cls > bestClass ||
+          (cls == bestClass &&
+           (gain > bestGain || (gain == bestGain && cs[k].conflict.time < cs[best].conflict.time)));
+      if (better) {
+        best = k;
+        bestClass = cls;
+        bestGain = gain;
+      }
+    }
+    if (best < 0) {
+      res.status = SolveStatus::Error;
+      res.message = "ccbs: a conflict between two waiting agents could not be split";
+      res.stats = stats_;
+      return res;
+    }
+    ConflictEntry e = std::move(cs[best]);
+    const int i = e.conflict.i, j = e.conflict.j;
+    if (!e.classified && !replanChildren(id, e)) break;
+    // Disjoint splitting: the mover p gets the negative in one child and the landmark in the
+    // other, unless its window overlaps a landmark it already has (SIPP needs them disjoint);
+    // a landmark of the same move whose window holds the new one is fine: the new one
+    // implies it. (Without that, chains of splits on one move inside an earlier landmark
+    // fell back to plain splitting, whose children overlap and repeat each other's plans.)
+    bool disjoint = false;
+    int p = -1;
+    if (opt_.disjointSplitting && !e.split.target) {
+      p = e.split.ci.isMove ? i : j;
+      const AgentConstraint& cp = p == i ? e.split.ci : e.split.cj;
+      disjoint = true;
+      for (const MoveConstraint& m : gatherConstraints(id, p).landmarks)
+        if (m.t1 < cp.move.t2 && cp.move.t1 < m.t2 &&
+            !(sameMove(m, cp.move) && within(cp.move, m)))
+          disjoint = false;
+    }
+    if (!disjoint) {
+      addChild(id, i, e.split.ci, nullptr, *e.planI, paths, costs);
+      addChild(id, j, e.split.cj, nullptr, *e.planJ, paths, costs);
+    } else if (p == i) {
+      addChild(id, i, e.split.ci, nullptr, *e.planI, paths, costs);
+      addChild(id, j, e.split.cj, &e.split.ci, *e.planJ, paths, costs);
+    } else {
+      addChild(id, j, e.split.cj, nullptr, *e.planJ, paths, costs);
+      addChild(id, i, e.split.ci, &e.split.cj, *e.planI, paths, costs);
+    }
+    // The expanded node's conflict data is no longer needed (children copied theirs).
+    std::vector<ConflictEntry>().swap(nodes_[id].conflicts);
+  }
+  res.stats = stats_;
+  if (timedOut_) {
+    res.status = SolveStatus::Timeout;
+    res.message = "time limit reached";
+  } else {
+    res.status = SolveStatus::Infeasible;
+    res.message = "no conflict-free plan exists";
+  }
+  return res;
+}
+
+class CcbsSolver : public Solver {
+ public:
+  CcbsSolver() {
+    declareParam("disjoint_splitting", "on", "disjoint splitting (landmark constraints)");
+    declareParam("cardinal", "on", "prefer cardinal, then semi-cardinal conflicts");
+    declareParam("heuristic", "on",
+                 "high-level heuristic: greedy matching of cardinal conflicts (sum of costs)");
+    declareParam("bypass", "on",
+                 "adopt an equal-cost replanned path with fewer conflicts instead of branching");
+    declareParam("target", "on",
+                 "target split for a move against an agent resting at its goal for good (final "
+                 "arrival no earlier than T, or the move never again)");
+    declareParam("full_delay", "on",
+                 "move/wait conflicts: delay the mover until the waiter has left when that "
+                 "costs the waiter's child nothing more than the midpoint split");
+    declareParam("swap", "off",
+                 "a move into a waiting agent that leaves back along the same edge: split on "
+                 "the two whole traversals (swap split; sound, off by default: it pays only "
+                 "with linger, and that was slower overall on the sparse roadmap)");
+    declareParam("linger", "off",
+                 "move/wait splits count the mover as overlapping its arrival vertex for "
+                 "R/speed after it arrives (sound; faster on some sparse-roadmap tasks, "
+                 "slower on others)");
+    declareParam("precision", "0",
+                 "bisection tolerance (time) of move/move unsafe interval ends; 0: exact to "
+                 "double resolution (sound); p > 0 may forbid up to p of safe start times");
+  }
+  std::string name() const override { return "ccbs"; }
+  std::string description() const override {
+    return "Continuous-time CBS with SIPP for disc agents of any radius and speed (and shapes with the geometry module: 2D on grids and 2D roadmaps, 3D on 3D roadmaps) on weighted "
+           "graphs (sound branching rule)";
+  }
+  bool optimal() const override { return true; }
+
+  SolveResult solve(const Problem& problem, const Deadline& deadline) override {
+    SolveResult res;
+    res.status = SolveStatus::Error;
+    if (problem.rules.atTarget != AtTarget::Stay) {
+      res.message = "ccbs supports stay-at-target only, not disappear-at-target";
+      return res;
+    }
+    if (problem.rules.objective != Objective::SumOfCosts &&
+        problem.rules.objective != Objective::Makespan) {
+      res.message = std::string("ccbs minimises soc or makespan, not ") +
+                    objectiveName(problem.rules.objective);
+      return res;
+    }
+    if (!problem.graph) {
+      res.message = "ccbs: the problem has no graph";
+      return res;
+    }
+    for (int a = 0; a < problem.numAgents(); ++a) {
+      const Agent& ag = problem.agents[a];
+      if (!problem.g().valid(ag.start) || !problem.g().valid(ag.goal)) {
+        res.message = "agent " + std::to_string(a) + " has an invalid source or target";
+        return res;
+      }
+      if (!(ag.speed > 0) || !std::isfinite(ag.speed) || !(ag.radius >= 0) ||
+          !std::isfinite(ag.radius)) {
+        res.message = "agent " + std::to_string(a) + " needs speed > 0 and radius >= 0";
+        return res;
+      }
+    }
+    CcbsOptions o;
+    try {
+      o.disjointSplitting = boolParam("disjoint_splitting");
+      o.cardinal = boolParam("cardinal");
+      o.heuristic = boolParam("heuristic");
+      o.bypass = boolParam("bypass");
+      o.targetSplits = boolParam("target");
+      o.fullDelay = boolParam("full_delay");
+      o.swapSplits = boolParam("swap");
+      o.linger = boolParam("linger");
+      o.precision = doubleParam("precision");
+    } catch (const std::exception& ex) {
+      res.message = ex.what();
+      return res;
+    }
+    if (!(o.precision >= 0)) {
+      res.message = "parameter precision must be >= 0";
+      return res;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    CcbsSearch search(problem, o, deadline);
+    res = search.run();
+    res.stats.runtimeSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return res;
+  }
+};
+
+}  // namespace
+
+void registerCcbs() {
+  registerSolver("ccbs", [] { return std::make_unique<CcbsSolver>(); });
+}
+
+}  // namespace mapf

@@ -1,0 +1,65 @@
+#pragma once
+// CCBS: Continuous-time Conflict-Based Search (Andreychuk, Yakovlev, Atzmon, Stern; IJCAI
+// 2019, AIJ 2022; disjoint splitting and the cardinal-conflict heuristic of AAAI 2021) for
+// disc agents, each with its own radius and speed, on weighted graphs (2^k grids, roadmaps).
+//
+// - Low level: SIPP (lib/continuous/sipp.hpp) on the agent's usable subgraph (grids: the
+//   vertices and edges its disc can use without overlapping a blocked cell).
+// - Conflicts: the first collision of each pair of agents (lib/continuous/conflicts.hpp).
+// - Branching: the sound rule of lib/continuous/conflicts.hpp (every violation of both
+//   children's constraints collides), so the returned sum of costs (or makespan) is optimal
+//   for the collision predicate "distance < r_i + r_j - 1e-10"; move/move interval ends are
+//   found by bisection to double resolution (parameter precision = 0, the default; a
+//   positive precision stops earlier and may forbid up to that much of safe start times).
+// - Cardinal conflicts: each conflict of an expanded node is classified by replanning both
+//   agents under their new constraint (cost increase Delta_i, Delta_j > 0: cardinal). The
+//   chosen conflict is cardinal, else semi-cardinal, else any; within a class the one whose
+//   children gain most, then the earliest. Children inherit the classification of conflicts
+//   whose agents' paths and constraints they did not change.
+// - Disjoint splitting: the mover p of the conflict gets child 1 "p may not start its move
+//   in I_p" and child 2 "p must start that move in I_p (a landmark)" plus the other agent's
+//   negative constraint. Both children stay sound (child 2 implies the other's constraint).
+//   When I_p overlaps a landmark p already has, the split is the plain one (SIPP passes
+//   landmarks in time order, which needs disjoint windows).
+// - High-level heuristic (sum of costs): the cardinal conflicts of a node form a graph on
+//   agents with weight min(Delta_i, Delta_j); a greedy matching of disjoint pairs sums these
+//   weights. Admissible: every solution below the node resolves each matched conflict, so it
+//   raises agent i's cost by at least Delta_i or agent j's by Delta_j (the Deltas are optimal
+//   low-level costs under the node's constraints), and matched pairs share no agent. The
+//   heuristic is computed when a node is first popped; the node is reinserted if its bound
+//   rose above the best open bound (as upstream CCBS does). Not used for makespan.
+// - Target splits (parameter target, on): a move against an agent resting at its goal for
+//   good is split into "the resting agent's final arrival is at T or later" and "the mover
+//   never starts that move again" (sound, see conflicts.hpp) instead of a chain of
+//   move/wait halvings that each gain about one overlap length.
+// - Shaped agents (Agent::shape): conflicts, unsafe intervals and grid footprints come from
+//   lib/continuous/pair_geometry.hpp's interface, implemented by geometry/ccbs_shapes.hpp
+//   (registered by programs that link the geometry module); discs keep the closed forms.
+// - Bypass (ICBS, Boyarski et al. 2015): when a classified conflict's replan of one agent
+//   costs nothing more and has fewer conflicts, the node adopts it instead of branching.
+// Positions are the vertices' (x, y); z is ignored. Stay-at-target only; sum of costs or makespan. Every disc overlap is a conflict: the
+// discrete forbidden-conflict kinds of Rules do not apply.
+// Point agents (radius 0): the continuous validator counts two points at the same place at
+// the same time as a collision, which the disc predicate never sees. CCBS therefore detects
+// and splits conflicts of a radius-0 agent as if it were a disc of kPointAgentRadius (it
+// still uses every vertex and edge a point may use). This is conservative by at most that
+// radius: plans keep points at least 2 kPointAgentRadius apart (and a point at least
+// r + kPointAgentRadius from a disc of radius r), so they always pass the validator; the
+// sum of costs is optimal for that slightly inflated predicate (it can exceed the optimum
+// for true points by delays of the order of kPointAgentRadius / speed per conflict).
+// Known limit: each split raises a node's cost by about the sum of the two radii over the
+// speed, so instances whose proof needs a large cost rise between points (two points swapping
+// through a corridor with a detour) need very many nodes and time out; points that cross or
+// pass each other are solved at once.
+#include <mapf/solvers/solver.hpp>
+
+namespace mapf {
+
+/// The conflict radius of a point agent (see above); far above the validator's 1e-9
+/// tolerance, far below any map's scale.
+constexpr double kPointAgentRadius = 1e-6;
+
+/// Registers "ccbs".
+void registerCcbs();
+
+}  // namespace mapf
