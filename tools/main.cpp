@@ -9,8 +9,7 @@
 #include "commands.hpp"
 #include <mapf/util/input_error.hpp>
 #ifdef MAPF_HAVE_GEOMETRY
-#include <mapf/geometry/ccbs_shapes.hpp>
-#include <mapf/geometry/grid_footprints.hpp>
+#include <mapf/geometry/register.hpp>
 #endif
 
 namespace {
@@ -54,8 +53,7 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = argv[1];
 #ifdef MAPF_HAVE_GEOMETRY
-  mapf::geometry::registerCcbsShapes();      // CCBS with shaped agents
-  mapf::geometry::registerGridFootprints();  // CBS and PP with shaped agents
+  mapf::geometry::registerShapedAgents();  // CCBS, CBS, PP and the validator with shaped agents
 #endif
   try {
     return dispatch(cmd, argc, argv);

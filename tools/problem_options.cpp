@@ -8,6 +8,7 @@
 #include <mapf/io/grid_problem.hpp>
 #include <mapf/io/instance.hpp>
 #include <mapf/io/shape_spec.hpp>
+#include <mapf/io/task_problem.hpp>
 #include <mapf/roadmaps/ompl_roadmap.hpp>
 #include <mapf/roadmaps/scene_problem.hpp>
 
@@ -85,11 +86,6 @@ int agentsOption(const Args& args) {
   return k;
 }
 
-std::string baseName(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 void applyRuleOptions(const Args& args, Rules& rules) {
   if (auto f = args.get("--forbid")) {
     try {
@@ -155,12 +151,7 @@ Problem loadMovingAiProblem(const Args& args) {
 
 Problem loadRoadmapProblem(const Args& args) {
   if (!args.has("--tasks")) throw UsageError("--roadmap needs --tasks T.xml to give the agents");
-  auto graph = std::make_shared<const Graph>(readGraphMl(*args.get("--roadmap"), EdgeWeights::Euclidean));
-  const std::string tasks = *args.get("--tasks");
-  Problem p = makeGraphProblem(graph, readCcbsAgents(tasks, *graph, agentsOption(args), 0));
-  p.mapName = baseName(*args.get("--roadmap"));
-  p.scenName = baseName(tasks);
-  return p;
+  return mapf::loadRoadmapProblem(*args.get("--roadmap"), *args.get("--tasks"), agentsOption(args));
 }
 
 // Continuous-CBS's own files: map.xml (grid) or a GraphML roadmap, task.xml, config.xml.
@@ -173,17 +164,8 @@ Problem loadCcbsProblem(const Args& args) {
     if (!validNeighborhood(k)) throw UsageError("--neighborhood must be 4, 8, 16 or 32");
     config.connectedness = k == 4 ? 2 : k == 8 ? 3 : k == 16 ? 4 : 5;
   }
-  const std::string map = *args.get("--ccbs-map"), task = *args.get("--ccbs-task");
-  Problem p;
-  if (isCcbsGridMap(map)) {
-    p = loadCcbsGridProblem(map, task, agentsOption(args), config);
-  } else {
-    auto graph = std::make_shared<const Graph>(readGraphMl(map, EdgeWeights::Euclidean));
-    p = makeGraphProblem(graph, readCcbsAgents(task, *graph, agentsOption(args), config.agentSize));
-  }
-  p.mapName = baseName(map);
-  p.scenName = baseName(task);
-  return p;
+  return mapf::loadCcbsProblem(*args.get("--ccbs-map"), *args.get("--ccbs-task"),
+                               agentsOption(args), config);
 }
 
 int countSources(const Args& args) {
@@ -204,8 +186,8 @@ Problem loadSceneProblem(const Args& args) {
       throw UsageError("--agents must be between 1 and the scene's " + std::to_string(p.numAgents()) + " agents");
     p.agents.resize(k);
   }
-  p.mapName = baseName(args.getOr("--roadmap", *args.get("--scene")));
-  p.scenName = baseName(*args.get("--scene"));
+  p.mapName = fileBaseName(args.getOr("--roadmap", *args.get("--scene")));
+  p.scenName = fileBaseName(*args.get("--scene"));
   return p;
 }
 

@@ -1,14 +1,14 @@
 // mapf validate: checks a plan with the independent validators (discrete or continuous).
 #include <iostream>
 
-#include "cli.hpp"
-#include "commands.hpp"
+#include <mapf/api/validate.hpp>
 #include <mapf/io/plan_io.hpp>
 #include <mapf/roadmaps/obstacle_check.hpp>
+#include <mapf/validate/report_format.hpp>
+
+#include "cli.hpp"
+#include "commands.hpp"
 #include "problem_options.hpp"
-#include <mapf/geometry/shaped_validation.hpp>
-#include <mapf/validate/continuous_validator.hpp>
-#include <mapf/validate/discrete_validator.hpp>
 
 namespace mapf::cli {
 
@@ -45,17 +45,6 @@ Exit status: 0 valid, 1 invalid, 2 bad input.
 )";
 }
 
-bool anyRadius(const Problem& p) {
-  for (const Agent& a : p.agents)
-    if (a.radius > 0 || !a.shape.empty()) return true;
-  return false;
-}
-
-ValidationReport validateContinuous(const Problem& problem, const Plan& plan) {
-  if (geometry::anyShapedAgent(problem)) return geometry::validateShapedPlan(problem, plan);
-  return validateTimedPlan(problem, plan);
-}
-
 }  // namespace
 
 int runValidate(int argc, char** argv, int first) {
@@ -75,10 +64,9 @@ int runValidate(int argc, char** argv, int first) {
   const Problem problem = loadProblem(args);
   const Plan plan = readPlan(*args.get("--plan"), problem);
 
-  const auto discrete = toDiscretePlan(plan);
-  const bool continuous = args.has("--continuous") || anyRadius(problem) || !discrete;
-  ValidationReport report =
-      continuous ? validateContinuous(problem, plan) : validateDiscretePlan(problem, *discrete);
+  ValidateOptions options;
+  options.continuous = args.has("--continuous");
+  ValidationReport report = validate(problem, plan, options);
   if (const auto scene = sceneOption(args)) {
     for (std::string& e : roadmaps::checkObstacles(*scene, problem.g(), plan)) {
       report.errors.push_back(std::move(e));

@@ -1,5 +1,7 @@
 #include <mapf/model/problem.hpp>
 
+#include <algorithm>
+
 namespace mapf {
 
 Problem makeGridProblem(std::shared_ptr<const Grid> grid, std::vector<Agent> agents, Rules rules) {
@@ -19,6 +21,11 @@ Problem makeGraphProblem(std::shared_ptr<const Graph> graph, std::vector<Agent> 
   p.agents = std::move(agents);
   p.rules = rules;
   return p;
+}
+
+bool anyLargeAgent(const Problem& problem) {
+  return std::any_of(problem.agents.begin(), problem.agents.end(),
+                     [](const Agent& a) { return a.radius > 0 || !a.shape.empty(); });
 }
 
 }  // namespace mapf

@@ -38,6 +38,9 @@ struct Problem {
 /// A problem on a grid, sharing the grid (cheap to copy for many agent counts).
 Problem makeGridProblem(std::shared_ptr<const Grid> grid, std::vector<Agent> agents,
                         Rules rules = {});
+/// Whether some agent is a large agent: it has a shape or a radius > 0.
+bool anyLargeAgent(const Problem& problem);
+
 /// A problem on a roadmap.
 Problem makeGraphProblem(std::shared_ptr<const Graph> graph, std::vector<Agent> agents,
                          Rules rules = {});

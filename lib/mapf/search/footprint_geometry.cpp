@@ -36,11 +36,6 @@ bool pointsMeet(const StepMotion& a, const StepMotion& b) {
   return std::hypot(r0x + s * dx, r0y + s * dy) <= kTol;
 }
 
-bool anyLargeAgent(const Problem& problem) {
-  return std::any_of(problem.agents.begin(), problem.agents.end(),
-                     [](const Agent& a) { return a.radius > 0 || !a.shape.empty(); });
-}
-
 DiscFootprints::DiscFootprints(const Problem& problem) {
   std::map<double, int> index;
   for (const Agent& a : problem.agents) {

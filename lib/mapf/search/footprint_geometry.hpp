@@ -72,9 +72,6 @@ class DiscFootprints : public FootprintGeometry {
 /// Whether two points on these motions (over the same unit step) coincide at some moment.
 bool pointsMeet(const StepMotion& a, const StepMotion& b);
 
-/// Whether some agent is large: it has a shape or a radius > 0.
-bool anyLargeAgent(const Problem& problem);
-
 using FootprintGeometryFactory =
     std::function<std::unique_ptr<FootprintGeometry>(const Problem& problem)>;
 /// Registers the factory for problems with shaped agents (the geometry module does this).

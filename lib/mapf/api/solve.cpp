@@ -1,0 +1,41 @@
+#include <mapf/api/solve.hpp>
+
+#include <stdexcept>
+
+#include <mapf/solvers/builtin_solvers.hpp>
+
+namespace mapf {
+
+std::vector<SolverInfo> solvers() {
+  registerBuiltinSolvers();
+  std::vector<SolverInfo> out;
+  for (const std::string& name : solverNames()) {
+    const auto s = makeSolver(name);
+    out.push_back({name, s->description(), s->optimal(), s->params()});
+  }
+  return out;
+}
+
+std::unique_ptr<Solver> makeSolver(const std::string& name, const SolverParams& params) {
+  registerBuiltinSolvers();
+  auto solver = makeSolver(name);
+  if (!solver) {
+    std::string known;
+    for (const std::string& n : solverNames()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown solver '" + name + "' (known: " + known + ")");
+  }
+  for (const auto& [key, value] : params) solver->setParam(key, value);
+  return solver;
+}
+
+SolveResult solve(const Problem& problem, const std::string& solver, double timeLimitSeconds,
+                  const SolverParams& params) {
+  if (!(timeLimitSeconds > 0)) throw std::invalid_argument("the time limit must be > 0 seconds");
+  auto s = makeSolver(solver, params);
+  const Deadline deadline = Deadline::in(timeLimitSeconds);
+  SolveResult result = s->solve(problem, deadline);
+  if (result.stats.runtimeSeconds <= 0) result.stats.runtimeSeconds = deadline.elapsedSeconds();
+  return result;
+}
+
+}  // namespace mapf

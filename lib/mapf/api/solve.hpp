@@ -1,0 +1,40 @@
+#pragma once
+// mapf::solve: pick a solver by name, set its parameters, solve under a time limit (the
+// tool's `mapf solve --solver NAME --param KEY=VALUE -t SEC`).
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <mapf/model/problem.hpp>
+#include <mapf/solvers/solver.hpp>
+
+namespace mapf {
+
+/// Solver parameters by name, as `--param KEY=VALUE` (values are text: "on", "2", "1.5").
+using SolverParams = std::map<std::string, std::string>;
+
+/// What a registered solver is, for listings and user interfaces.
+struct SolverInfo {
+  std::string name;
+  std::string description;
+  bool optimal = false;  ///< returns optimal plans for the problem's objective
+  std::vector<ParamSpec> params;
+};
+
+/// Every registered solver (the built-in ones are registered on the first call).
+std::vector<SolverInfo> solvers();
+
+/// A solver by name with `params` set. Throws std::invalid_argument for an unknown solver,
+/// an unknown parameter or a bad value.
+std::unique_ptr<Solver> makeSolver(const std::string& name, const SolverParams& params);
+
+/// Solves `problem` with the named solver within `timeLimitSeconds` (> 0) of wall-clock time.
+/// The result's status says what happened (solved, timeout, infeasible, error with a message:
+/// e.g. the solver refuses a rule or agent it cannot honour). Throws std::invalid_argument for
+/// an unknown solver or parameter, or a time limit that is not > 0. Agents with shapes need
+/// the geometry module registered (mapf::geometry::registerShapedAgents()).
+SolveResult solve(const Problem& problem, const std::string& solver = "cbs",
+                  double timeLimitSeconds = 60, const SolverParams& params = {});
+
+}  // namespace mapf

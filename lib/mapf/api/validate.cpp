@@ -1,0 +1,32 @@
+#include <mapf/api/validate.hpp>
+
+#include <stdexcept>
+
+#include <mapf/validate/continuous_validator.hpp>
+#include <mapf/validate/discrete_validator.hpp>
+#include <mapf/validate/shaped_validator.hpp>
+
+namespace mapf {
+
+namespace {
+bool anyShape(const Problem& problem) {
+  for (const Agent& a : problem.agents)
+    if (!a.shape.empty()) return true;
+  return false;
+}
+}  // namespace
+
+ValidationReport validate(const Problem& problem, const Plan& plan, const ValidateOptions& options) {
+  const auto discrete = toDiscretePlan(plan);
+  if (discrete && !options.continuous && !anyLargeAgent(problem))
+    return validateDiscretePlan(problem, *discrete);
+  if (!anyShape(problem)) return validateTimedPlan(problem, plan);
+  const ShapedValidator* shaped = shapedValidator();
+  if (!shaped)
+    throw std::invalid_argument(
+        "agents with shapes need the geometry module: link mapf::geometry and call "
+        "mapf::geometry::registerShapedAgents()");
+  return (*shaped)(problem, plan);
+}
+
+}  // namespace mapf
