@@ -15,6 +15,7 @@
 #include "bench_table.hpp"
 #include "cli.hpp"
 #include <mapf/io/grid_problem.hpp>
+#include <mapf/io/output_file.hpp>
 #include <mapf/io/movingai.hpp>
 #include <mapf/solvers/builtin_solvers.hpp>
 #include <mapf/solvers/solver.hpp>
@@ -123,12 +124,7 @@ void checkWritable(const std::string& csv, const std::string& md, bool force) {
           p + " already exists; pass --out to choose another file or --force to overwrite it");
 }
 
-void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::trunc);
-  if (!out) throw InputError(path, 0, "cannot write file");
-  out << text;
-  if (!out) throw InputError(path, 0, "write failed");
-}
+void writeFile(const std::string& path, const std::string& text) { writeOutputFile(path, text); }
 
 std::string tableFromCsv(const std::string& csvPath, const std::vector<std::string>& mapDirs) {
   return renderMarkdown(summarize(readBenchCsv(csvPath), mapFileSizes(mapDirs)));

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <mapf/io/output_file.hpp>
+
 #include "cli.hpp"
 #include "commands.hpp"
 
@@ -90,10 +92,7 @@ int runDemo(int argc, char** argv, int first) {
     for (const std::string& f : {scene, roadmap, plan, picture, animation})
       if (exists(f)) throw UsageError(f + " already exists; use another --out DIR or --force");
   if (!exists(dir) && mkdir(dir.c_str(), 0777) != 0) throw UsageError("cannot create directory " + dir);
-  {
-    std::ofstream out(scene);
-    if (!(out << demoSceneYaml())) throw UsageError("cannot write " + scene);
-  }
+  writeOutputFile(scene, demoSceneYaml());
   std::cout << "scene written to " << scene << std::endl;
   if (int rc = step(runRoadmap, {"roadmap", "build", scene, "--planner", "prm", "--vertices", "300",
                                  "--seed", "1", "-o", roadmap}))

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include <mapf/io/graphml.hpp>
 #include <mapf/io/grid_problem.hpp>
+#include <mapf/io/output_file.hpp>
 #include <mapf/io/movingai.hpp>
 #include <mapf/io/plan_io.hpp>
 #include "problem_options.hpp"
@@ -39,10 +40,7 @@ in a web browser) with a time label. 3D scenes are drawn as their x-y projection
 
 }  // namespace
 
-void writeSvgFile(const std::string& path, const std::string& svg) {
-  std::ofstream out(path);
-  if (!out || !(out << svg)) throw std::runtime_error("cannot write " + path);
-}
+void writeSvgFile(const std::string& path, const std::string& svg) { writeOutputFile(path, svg); }
 
 int runRender(int argc, char** argv, int first) {
   Args args;

@@ -7,6 +7,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include <mapf/io/ccbs_xml.hpp>
+#include <mapf/io/output_file.hpp>
 #include <mapf/io/plan_io.hpp>
 #include "json_out.hpp"
 #include "problem_options.hpp"
@@ -81,21 +82,28 @@ bool lacamFormat(const Args& args, const std::string& out) {
   return out.size() > 4 && out.compare(out.size() - 4, 4, ".txt") == 0;
 }
 
-// Writes to a temporary file first so a failed write never destroys an older plan.
-void writePlan(const Args& args, const Problem& problem, const SolveResult& result,
-               const std::string& solverName) {
-  const std::string out = *args.get("--plan");
-  const std::string tmp = out + ".tmp";
-  if (lacamFormat(args, out)) {
+// The plan in the format --plan asks for.
+std::string planText(const Args& args, const Problem& problem, const SolveResult& result,
+                     const std::string& solverName) {
+  if (lacamFormat(args, *args.get("--plan"))) {
     auto discrete = toDiscretePlan(result.plan);
     if (!discrete || !problem.onGrid())
       throw UsageError("the LaCAM text format holds discrete plans on grids only");
-    writeLacamPlan(tmp, problem, *discrete, solverName, result.stats.runtimeSeconds * 1000);
-  } else {
-    writeJsonPlan(tmp, problem, result.plan);
+    return lacamPlanText(problem, *discrete, solverName, result.stats.runtimeSeconds * 1000);
   }
-  if (std::rename(tmp.c_str(), out.c_str()) != 0)
-    throw std::runtime_error("cannot write plan file " + out);
+  return jsonPlanText(problem, result.plan);
+}
+
+// Every output is rendered before any is written, so that a bad second output never leaves
+// the first one written (writeOutputFile replaces each file atomically).
+void writeOutputs(const Args& args, const Problem& problem, const SolveResult& result,
+                  const std::string& solverName) {
+  std::vector<std::pair<std::string, std::string>> outputs;
+  if (args.has("--plan")) outputs.emplace_back(*args.get("--plan"), planText(args, problem, result, solverName));
+  if (args.has("--ccbs-log"))
+    outputs.emplace_back(*args.get("--ccbs-log"),
+                         ccbsLogText(problem, result.plan, result.stats.runtimeSeconds));
+  for (const auto& [path, text] : outputs) writeOutputFile(path, text);
 }
 
 std::string statsJson(const Problem& problem, const std::string& solverName,
@@ -160,17 +168,19 @@ int runSolve(int argc, char** argv, int first) {
   if (!solver) throw UsageError("unknown solver '" + solverName + "' (see mapf solve --help)");
   applyCcbsConfig(*solver, args);
   applyParams(*solver, args);
-  if (args.has("--plan")) lacamFormat(args, *args.get("--plan"));  // reject bad formats early
+  // Bad outputs are refused before the solver runs.
+  if (args.has("--plan")) {
+    lacamFormat(args, *args.get("--plan"));
+    checkOutputPath(*args.get("--plan"));
+  }
+  if (args.has("--ccbs-log")) checkOutputPath(*args.get("--ccbs-log"));
 
   const Problem problem = loadProblem(args);
   const Deadline deadline = Deadline::in(timeLimit);
   SolveResult result = solver->solve(problem, deadline);
   if (result.stats.runtimeSeconds <= 0) result.stats.runtimeSeconds = deadline.elapsedSeconds();
 
-  if (result.status == SolveStatus::Solved && args.has("--plan"))
-    writePlan(args, problem, result, solverName);
-  if (result.status == SolveStatus::Solved && args.has("--ccbs-log"))
-    writeCcbsLog(*args.get("--ccbs-log"), problem, result.plan, result.stats.runtimeSeconds);
+  if (result.status == SolveStatus::Solved) writeOutputs(args, problem, result, solverName);
   if (args.has("--stats-json")) {
     std::cout << statsJson(problem, solverName, result) << std::endl;
   } else {

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include <mapf/io/output_file.hpp>
 #include <mapf/util/input_error.hpp>
 
 namespace mapf {
@@ -484,11 +485,7 @@ std::string ccbsLogText(const Problem& problem, const Plan& plan, double runtime
 
 void writeCcbsLog(const std::string& path, const Problem& problem, const Plan& plan,
                   double runtimeSeconds, const std::string& taskPath) {
-  const std::string text = ccbsLogText(problem, plan, runtimeSeconds, taskPath);
-  std::ofstream out(path);
-  if (!out) throw InputError(path, 0, "cannot write file");
-  out << text;
-  if (!out) throw InputError(path, 0, "error while writing file");
+  writeOutputFile(path, ccbsLogText(problem, plan, runtimeSeconds, taskPath));
 }
 
 namespace {

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <unordered_map>
 #include <vector>
 
 #include <mapf/io/json.hpp>
+#include <mapf/io/output_file.hpp>
 #include <mapf/io/text_util.hpp>
 #include <mapf/util/input_error.hpp>
 
@@ -189,8 +191,7 @@ Graph readGraphMl(const std::string& path, EdgeWeights weights) {
 }
 
 void writeGraphMl(const std::string& path, const Graph& graph) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, 0, "cannot open file for writing");
+  std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
          "<graphml xmlns=\"http://graphml.graphdrawing.org/xmlns\" "
          "xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
@@ -215,8 +216,7 @@ void writeGraphMl(const std::string& path, const Graph& graph) {
           << "\">\n      <data key=\"key1\">" << json::formatNumber(e.weight)
           << "</data>\n    </edge>\n";
   out << "  </graph>\n</graphml>\n";
-  out.flush();
-  if (!out) throw InputError(path, 0, "cannot write file");
+  writeOutputFile(path, out.str());
 }
 
 }  // namespace mapf

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include <mapf/io/json.hpp>
+#include <mapf/io/output_file.hpp>
 #include <mapf/io/text_util.hpp>
 #include <mapf/io/vertex_lookup.hpp>
 #include <mapf/util/input_error.hpp>
@@ -298,14 +299,6 @@ Plan readLacamPlan(const std::string& text, const std::string& file, const Probl
 // ---------------------------------------------------------------------------------------
 // Writers
 
-void writeTextFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path, 0, "cannot open file for writing");
-  out << text;
-  out.flush();
-  if (!out) throw InputError(path, 0, "cannot write file");
-}
-
 std::string waypointText(const Problem& problem, const Waypoint& w) {
   const Graph& g = problem.g();
   if (!g.valid(w.v)) throw std::invalid_argument("plan holds a waypoint without a valid vertex");
@@ -351,10 +344,10 @@ std::string jsonPlanText(const Problem& problem, const Plan& plan) {
 }
 
 void writeJsonPlan(const std::string& path, const Problem& problem, const Plan& plan) {
-  writeTextFile(path, jsonPlanText(problem, plan));
+  writeOutputFile(path, jsonPlanText(problem, plan));
 }
 
-void writeLacamPlan(const std::string& path, const Problem& problem, const DiscretePlan& plan,
+std::string lacamPlanText(const Problem& problem, const DiscretePlan& plan,
                     const std::string& solverName, double compTimeMs) {
   if (!problem.onGrid()) throw std::invalid_argument("the LaCAM plan format is for grid maps only");
   if (static_cast<int>(plan.paths.size()) != problem.numAgents())
@@ -387,7 +380,12 @@ void writeLacamPlan(const std::string& path, const Problem& problem, const Discr
     }
     out << "\n";
   }
-  writeTextFile(path, out.str());
+  return out.str();
+}
+
+void writeLacamPlan(const std::string& path, const Problem& problem, const DiscretePlan& plan,
+                    const std::string& solverName, double compTimeMs) {
+  writeOutputFile(path, lacamPlanText(problem, plan, solverName, compTimeMs));
 }
 
 }  // namespace mapf

@@ -42,5 +42,7 @@ std::string jsonPlanText(const Problem& problem, const Plan& plan);
 /// on roadmaps or when the plan does not fit the problem.
 void writeLacamPlan(const std::string& path, const Problem& problem, const DiscretePlan& plan,
                     const std::string& solverName, double compTimeMs);
+std::string lacamPlanText(const Problem& problem, const DiscretePlan& plan,
+                          const std::string& solverName, double compTimeMs);
 
 }  // namespace mapf
