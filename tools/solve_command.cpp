@@ -158,6 +158,11 @@ int runSolve(int argc, char** argv, int first) {
     return 0;
   }
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  // A scene's roadmap is built (its edges checked against the obstacles) for the scene's own
+  // agent shapes: planning other shapes on it could pass through obstacles.
+  if (args.has("--scene") && (args.has("--shape") || args.has("--radius")))
+    throw UsageError("--shape and --radius do not apply to --scene: the scene gives each agent's "
+                     "shape and its roadmap is built for them (change the scene, then rebuild the roadmap)");
   double timeLimit = args.doubleOr("--time-limit", 60);
   if (!args.has("--time-limit"))
     if (auto t = ccbsConfigTimeLimit(args)) timeLimit = *t;

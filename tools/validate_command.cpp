@@ -68,7 +68,7 @@ int runValidate(int argc, char** argv, int first) {
   options.continuous = args.has("--continuous");
   ValidationReport report = validate(problem, plan, options);
   if (const auto scene = sceneOption(args)) {
-    for (std::string& e : roadmaps::checkObstacles(*scene, problem.g(), plan)) {
+    for (std::string& e : roadmaps::checkObstacles(*scene, problem, plan)) {
       report.errors.push_back(std::move(e));
       report.valid = false;
     }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include <mapf/geometry/shaped_validation.hpp>
 #include <mapf/roadmaps/scene_collision.hpp>
 
 namespace mapf::roadmaps {
@@ -42,12 +43,25 @@ std::vector<geometry::Motion> motions(const Graph& g, const TimedPath& path) {
 }  // namespace
 
 std::vector<std::string> checkObstacles(const Scene& scene, const Graph& graph, const Plan& plan) {
+  std::vector<geometry::Shape> shapes;
+  for (const SceneAgent& a : scene.agents) shapes.push_back(a.shape);
+  return checkObstacles(scene, graph, plan, shapes);
+}
+
+std::vector<std::string> checkObstacles(const Scene& scene, const Problem& problem, const Plan& plan) {
+  std::vector<geometry::Shape> shapes;
+  for (const Agent& a : problem.agents) shapes.push_back(geometry::agentShape(a, problem.g().dimension()));
+  return checkObstacles(scene, problem.g(), plan, shapes);
+}
+
+std::vector<std::string> checkObstacles(const Scene& scene, const Graph& graph, const Plan& plan,
+                                        const std::vector<geometry::Shape>& shapes) {
   std::vector<std::string> errors;
-  const int n = std::min<int>(scene.numAgents(), static_cast<int>(plan.paths.size()));
+  const int n = std::min<int>(static_cast<int>(shapes.size()), static_cast<int>(plan.paths.size()));
   for (int i = 0; i < n; ++i) {
     const TimedPath& path = plan.paths[i];
     if (!simulable(graph, path)) continue;
-    const SceneCollision collision(scene, scene.agents[i].shape);
+    const SceneCollision collision(scene, shapes[i]);
     const std::string who = "agent " + std::to_string(i) + ": ";
     // Bounds: the shape's box moves linearly, so the waypoints decide.
     for (const Waypoint& w : path)

@@ -17,12 +17,21 @@
 
 #include <mapf/model/graph.hpp>
 #include <mapf/model/plan.hpp>
+#include <mapf/model/problem.hpp>
 #include <mapf/roadmaps/scene.hpp>
 
 namespace mapf::roadmaps {
 
 /// One line per contact; empty when the plan keeps clear of every obstacle. `graph` gives
-/// the positions of the plan's vertices; path i belongs to scene agent i.
+/// the positions of the plan's vertices; path i is agent i's, with shapes[i] (extra paths
+/// beyond the shapes are not checked).
+std::vector<std::string> checkObstacles(const Scene& scene, const Graph& graph, const Plan& plan,
+                                        const std::vector<geometry::Shape>& shapes);
+/// The same with the scene's own agent shapes.
 std::vector<std::string> checkObstacles(const Scene& scene, const Graph& graph, const Plan& plan);
+/// The same with the problem's agents as they are (their shape, else a disc or sphere of their
+/// radius, as the validator sees them: geometry::agentShape), so that a --shape or --radius
+/// given for the problem is what is checked against the obstacles.
+std::vector<std::string> checkObstacles(const Scene& scene, const Problem& problem, const Plan& plan);
 
 }  // namespace mapf::roadmaps
