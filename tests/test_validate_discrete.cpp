@@ -433,7 +433,8 @@ TEST(ValidateDiscrete, JsonEscapesStringsAndPrintsNumbers) {
   r.soc = 12.25;
   r.makespan = 0.1;
   EXPECT_EQ(validationReportJson(r),
-            "{\"valid\": true, \"conflicts\": [], \"soc\": 12.25, \"makespan\": 0.1, "
+            "{\"valid\": true, \"conflicts\": [{\"kind\": \"edge-edge\", \"agents\": [2, 5], "
+            "\"t\": [1.5, 2]}], \"soc\": 12.25, \"makespan\": 0.1, "
             "\"fuel\": 0, \"errors\": [\"a \\\"quoted\\\" \\\\ name\\nline\\t\\u0001\"], "
             "\"collisions\": [{\"kind\": \"edge-edge\", \"agents\": [2, 5], \"t\": [1.5, 2]}]}");
   EXPECT_EQ(formatReportNumber(1.0 / 3.0), "0.3333333333333333");

@@ -34,10 +34,13 @@ t in [4.1, 4.6]". Agents among themselves are checked with their exact shapes.
                            radius > 0 or a shape, or the plan's times are not whole
                            time steps)
       --json               print {"valid", "conflicts", "collisions", "errors", "soc",
-                           "makespan", "fuel"} as one JSON object; a collision is
+                           "makespan", "fuel"} as one JSON object. "conflicts" lists
+                           every conflict: discrete ones as {"kind": "vertex"|...,
+                           "agents": [...], "t": step}, continuous ones (collisions) as
                            {"kind": "vertex-vertex"|"edge-vertex"|"edge-edge",
                             "agents": [i, j], "t": [t_enter, t_exit]}, with t_exit
-                           null when the overlap lasts forever (both resting)
+                           null when the overlap lasts forever (both resting);
+                           "collisions" lists the continuous ones again
 Large agents (a "shape" in the instance file, or --shape): the collisions are those
 of the exact shapes (touching is not a collision), and on grids each shape, resting
 or swept along its moves, must not overlap a blocked cell.

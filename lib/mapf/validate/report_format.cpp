@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <utility>
 
 namespace mapf {
 
@@ -39,29 +40,37 @@ std::string conflictLine(const ConflictReport& c) {
 
 }  // namespace
 
+namespace {
+
+std::string conflictJson(const ConflictReport& c) {
+  return "{\"kind\": " + jsonString(conflictKindName(c.kind)) + ", \"agents\": " + jsonIntList(c.agents) +
+         ", \"t\": " + std::to_string(c.t) + "}";
+}
+
+// t is the interval [enter, exit] of the overlap (exit null when it never ends).
+std::string collisionJson(const CollisionReport& c) {
+  return "{\"kind\": " + jsonString(c.kind) + ", \"agents\": " + jsonIntList(c.agents) + ", \"t\": [" +
+         formatReportNumber(c.tEnter) + ", " + formatReportNumber(c.tExit) + "]}";
+}
+
+}  // namespace
+
+// "conflicts" lists every conflict, discrete (t a time step) and continuous (t an interval);
+// "collisions" repeats the continuous ones, as scripts written before read them there.
 std::string validationReportJson(const ValidationReport& r) {
   std::string out = "{\"valid\": ";
   out += r.valid ? "true" : "false";
   out += ", \"conflicts\": [";
-  for (size_t k = 0; k < r.conflicts.size(); ++k) {
-    const ConflictReport& c = r.conflicts[k];
-    out += k ? ", " : "";
-    out += "{\"kind\": " + jsonString(conflictKindName(c.kind)) +
-           ", \"agents\": " + jsonIntList(c.agents) + ", \"t\": " + std::to_string(c.t) + "}";
-  }
+  bool first = true;
+  for (const ConflictReport& c : r.conflicts) out += (std::exchange(first, false) ? "" : ", ") + conflictJson(c);
+  for (const CollisionReport& c : r.collisions) out += (std::exchange(first, false) ? "" : ", ") + collisionJson(c);
   out += "], \"soc\": " + formatReportNumber(r.soc);
   out += ", \"makespan\": " + formatReportNumber(r.makespan);
   out += ", \"fuel\": " + formatReportNumber(r.fuel);
   out += ", \"errors\": [";
   for (size_t k = 0; k < r.errors.size(); ++k) out += (k ? ", " : "") + jsonString(r.errors[k]);
   out += "], \"collisions\": [";
-  for (size_t k = 0; k < r.collisions.size(); ++k) {
-    const CollisionReport& c = r.collisions[k];
-    out += k ? ", " : "";
-    out += "{\"kind\": " + jsonString(c.kind) + ", \"agents\": " + jsonIntList(c.agents) +
-           ", \"t\": [" + formatReportNumber(c.tEnter) + ", " + formatReportNumber(c.tExit) +
-           "]}";
-  }
+  for (size_t k = 0; k < r.collisions.size(); ++k) out += (k ? ", " : "") + collisionJson(r.collisions[k]);
   return out + "]}";
 }
 
