@@ -25,7 +25,7 @@ Solves a MAPF problem and writes its plan.
 
 )" + problemOptionsHelp() +
                   R"(Solving:
-  -s, --solver NAME        solver (default cbs); see the list below
+  -s, --solver NAME        solver (default cbs; ccbs with --ccbs-map); see the list below
   -t, --time-limit SEC     wall-clock limit (default 60); the solver stops and
                            reports status "timeout"
       --param KEY=VALUE    a solver parameter (repeatable); see the list below
@@ -168,7 +168,8 @@ int runSolve(int argc, char** argv, int first) {
     if (auto t = ccbsConfigTimeLimit(args)) timeLimit = *t;
   if (!(timeLimit > 0)) throw UsageError("--time-limit must be > 0 seconds");
   registerBuiltinSolvers();
-  const std::string solverName = args.getOr("--solver", "cbs");
+  // Continuous-CBS's files ask for continuous time: ccbs is their default solver.
+  const std::string solverName = args.getOr("--solver", args.has("--ccbs-map") ? "ccbs" : "cbs");
   auto solver = makeSolver(solverName);
   if (!solver) throw UsageError("unknown solver '" + solverName + "' (see mapf solve --help)");
   applyCcbsConfig(*solver, args);
