@@ -251,6 +251,17 @@ bool looksLikeStepLine(const std::string& line) {
   return i > 0 && i < line.size() && line[i] == ':';
 }
 
+// The text format has one position per agent at every step, so a writer pads a path that
+// ended early with its last position. Under disappear-at-target that padding is not presence:
+// an agent whose path ends with a run at its target is gone after the run's first step.
+void dropPaddingAtTargets(const Problem& problem, DiscretePlan& plan) {
+  for (size_t i = 0; i < plan.paths.size(); ++i) {
+    DiscretePath& p = plan.paths[i];
+    const VertexId goal = problem.agents[i].goal;
+    while (p.size() >= 2 && p.back() == goal && p[p.size() - 2] == goal) p.pop_back();
+  }
+}
+
 Plan readLacamPlan(const std::string& text, const std::string& file, const Problem& problem) {
   const PositionResolver resolver(problem);
   const int n = problem.numAgents();
@@ -293,6 +304,7 @@ Plan readLacamPlan(const std::string& text, const std::string& file, const Probl
   plan.paths.assign(n, {});
   for (const auto& step : steps)
     for (int i = 0; i < n; ++i) plan.paths[i].push_back(step[i]);
+  if (problem.rules.atTarget == AtTarget::Disappear) dropPaddingAtTargets(problem, plan);
   return toTimedPlan(plan);
 }
 

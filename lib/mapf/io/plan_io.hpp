@@ -18,7 +18,9 @@
 // - Text: header lines need '='; "agents=" must match the problem and "solved=0" is an
 //   error. Files that start directly with "0:(x,y),..." (pypibt) are read too. Each step
 //   line has exactly one position per agent; step numbers count 0, 1, 2, ... On roadmaps
-//   positions are vertex coordinates.
+//   positions are vertex coordinates. Under disappear-at-target (the problem's rules), a
+//   path's trailing run at its target is padding: the agent is gone after the run's first
+//   step.
 #include <string>
 
 #include <mapf/model/plan.hpp>
