@@ -13,6 +13,7 @@
 #include "problem_options.hpp"
 #include <mapf/solvers/builtin_solvers.hpp>
 #include <mapf/solvers/solver.hpp>
+#include <mapf/util/input_error.hpp>
 
 namespace mapf::cli {
 
@@ -55,8 +56,17 @@ Solvers:
 // Continuous-CBS's config switches become ccbs parameters (before --param, which wins).
 // Its precision is not taken: mapf's CCBS computes interval ends exactly.
 void applyCcbsConfig(Solver& solver, const Args& args) {
-  if (!args.has("--ccbs-config") || solver.name() != "ccbs") return;
-  const CcbsConfig c = readCcbsConfig(*args.get("--ccbs-config"));
+  if (!args.has("--ccbs-config")) return;
+  const std::string file = *args.get("--ccbs-config");
+  const CcbsConfig c = readCcbsConfig(file);
+  if (c.focalWeight != 1) {
+    char w[32];
+    std::snprintf(w, sizeof w, "%g", c.focalWeight);
+    throw InputError(file, 0, std::string("focal_weight ") + w +
+                                  " asks for a bounded-suboptimal search, which mapf does not offer "
+                                  "yet: its ccbs is optimal (focal_weight 1)");
+  }
+  if (solver.name() != "ccbs") return;
   solver.setParam("cardinal", c.useCardinal ? "on" : "off");
   solver.setParam("disjoint_splitting", c.useDisjointSplitting ? "on" : "off");
   solver.setParam("heuristic", c.hlhType > 0 ? "on" : "off");

@@ -9,6 +9,12 @@
 namespace mapf {
 
 namespace {
+bool anySpeedOtherThanOne(const Problem& problem) {
+  for (const Agent& a : problem.agents)
+    if (a.speed != 1) return true;
+  return false;
+}
+
 bool anyShape(const Problem& problem) {
   for (const Agent& a : problem.agents)
     if (!a.shape.empty()) return true;
@@ -18,7 +24,9 @@ bool anyShape(const Problem& problem) {
 
 ValidationReport validate(const Problem& problem, const Plan& plan, const ValidateOptions& options) {
   const auto discrete = toDiscretePlan(plan);
-  if (discrete && !options.continuous && !anyLargeAgent(problem))
+  // Speeds only mean something in continuous time: a discrete plan at speed 2 is checked
+  // there (where each move must last its length / speed).
+  if (discrete && !options.continuous && !anyLargeAgent(problem) && !anySpeedOtherThanOne(problem))
     return validateDiscretePlan(problem, *discrete);
   if (!anyShape(problem)) return validateTimedPlan(problem, plan);
   const ShapedValidator* shaped = shapedValidator();

@@ -495,7 +495,7 @@ std::string CbsSolver::description() const {
 }
 
 SolveResult CbsSolver::solve(const Problem& problem, const Deadline& deadline) {
-  if (std::string bad = malformedAgents(problem); !bad.empty())
+  if (std::string bad = discreteAgentsRefusal(problem); !bad.empty())
     return failure(SolveStatus::Error, bad);
   CbsOptions options;
   options.conflictAvoidance = boolParam("conflict_avoidance");

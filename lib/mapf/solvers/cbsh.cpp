@@ -184,7 +184,7 @@ std::string CbshSolver::description() const {
 SolveResult CbshSolver::solve(const Problem& problem, const Deadline& deadline) {
   SolveResult bad;
   bad.status = SolveStatus::Error;
-  std::string why = malformedAgents(problem);
+  std::string why = discreteAgentsRefusal(problem);
   if (why.empty()) why = refuseLargeAgents(problem, "cbsh");
   if (!why.empty()) {
     bad.message = why;

@@ -721,6 +721,14 @@ class CcbsSolver : public Solver {
       res.message = "ccbs supports stay-at-target only, not disappear-at-target";
       return res;
     }
+    // In continuous time a conflict is any overlap of two agents' bodies, which is what the
+    // standard set (vertex, edge, swapping) means there; other sets have no meaning yet.
+    if (!(problem.rules.forbidden == ConflictSet::standard())) {
+      res.message = "ccbs forbids every overlap of the agents in continuous time (the default "
+                    "vertex,edge,swapping); it cannot plan with forbidden conflicts " +
+                    (problem.rules.forbidden.kinds().empty() ? std::string("none") : problem.rules.forbidden.toString());
+      return res;
+    }
     if (problem.rules.objective != Objective::SumOfCosts &&
         problem.rules.objective != Objective::Makespan) {
       res.message = std::string("ccbs minimises soc or makespan, not ") +

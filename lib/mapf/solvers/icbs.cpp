@@ -228,7 +228,7 @@ std::string IcbsSolver::description() const {
 }
 
 SolveResult IcbsSolver::solve(const Problem& problem, const Deadline& deadline) {
-  std::string bad = malformedAgents(problem);
+  std::string bad = discreteAgentsRefusal(problem);
   if (bad.empty()) bad = refuseLargeAgents(problem, "icbs");
   if (!bad.empty()) return refusal(bad);
   const CbsOptions options = icbsOptions();

@@ -125,7 +125,7 @@ SolveResult solveIcts(const Problem& problem, const Deadline& deadline, bool pai
     r.stats.runtimeSeconds = deadline.elapsedSeconds();
     return r;
   };
-  if (std::string bad = malformedAgents(problem); !bad.empty())
+  if (std::string bad = discreteAgentsRefusal(problem); !bad.empty())
     return finish(failure(SolveStatus::Error, bad));
   if (std::string why = unsupportedRules(problem.rules); !why.empty())
     return finish(failure(SolveStatus::Error, why));

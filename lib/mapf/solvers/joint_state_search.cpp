@@ -1,5 +1,6 @@
 #include <mapf/solvers/joint_state_search.hpp>
 #include <mapf/solvers/large_agents.hpp>
+#include <mapf/solvers/preflight.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -270,12 +271,8 @@ class JointSearch {
 }  // namespace
 
 SolveResult solveJointState(const Problem& problem, const Deadline& deadline, long long maxStates) {
-  for (const Agent& a : problem.agents)
-    if (!problem.g().valid(a.start) || !problem.g().valid(a.goal)) {
-      SolveResult r;
-      r.message = "joint-astar: an agent's source or target is not a vertex";
-      return r;
-    }
+  if (std::string bad = discreteAgentsRefusal(problem); !bad.empty())
+    return refusal("joint-astar: " + bad);
   JointSearch search(problem);
   return search.run(deadline, maxStates);
 }

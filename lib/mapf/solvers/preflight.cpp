@@ -1,5 +1,6 @@
 #include <mapf/solvers/preflight.hpp>
 
+#include <cstdio>
 #include <vector>
 
 namespace mapf {
@@ -12,12 +13,29 @@ std::string describeVertex(const Problem& problem, VertexId v) {
   return "vertex " + std::to_string(v);
 }
 
+namespace {
+std::string formatSpeed(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", s);
+  return buf;
+}
+}  // namespace
+
 std::string malformedAgents(const Problem& problem) {
   for (int i = 0; i < problem.numAgents(); ++i) {
     const Agent& a = problem.agents[i];
     if (!problem.g().valid(a.start) || !problem.g().valid(a.goal))
       return "agent " + std::to_string(i) + ": source or target is not a vertex of the graph";
   }
+  return "";
+}
+
+std::string discreteAgentsRefusal(const Problem& problem) {
+  if (std::string bad = malformedAgents(problem); !bad.empty()) return bad;
+  for (int i = 0; i < problem.numAgents(); ++i)
+    if (problem.agents[i].speed != 1)
+      return "agent " + std::to_string(i) + " has speed " + formatSpeed(problem.agents[i].speed) +
+             ", but discrete solvers move one edge per time step, which needs speed 1 (speeds are for ccbs)";
   return "";
 }
 

@@ -114,7 +114,7 @@ SolveResult planPrioritized(const Problem& problem, const std::vector<int>& orde
     result.stats.runtimeSeconds = deadline.elapsedSeconds();
     return result;
   };
-  if (std::string bad = malformedAgents(problem); !bad.empty())
+  if (std::string bad = discreteAgentsRefusal(problem); !bad.empty())
     return finish(SolveStatus::Error, bad);
   if (anyLargeAgent(problem)) return planLargeAgents(problem, order, deadline, result);
   const int n = problem.numAgents();
