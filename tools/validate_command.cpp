@@ -65,11 +65,20 @@ int runValidate(int argc, char** argv, int first) {
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   if (!args.has("--plan")) throw UsageError("--plan FILE is required");
   const Problem problem = loadProblem(args);
-  const Plan plan = readPlan(*args.get("--plan"), problem);
+  std::vector<std::string> offGraph;
+  const Plan plan = readPlan(*args.get("--plan"), problem, &offGraph);
 
   ValidateOptions options;
   options.continuous = args.has("--continuous");
-  ValidationReport report = validate(problem, plan, options);
+  // A plan through cells or vertices the graph does not have cannot be carried out; the
+  // validators need positions on the graph, so it is reported with those reasons alone.
+  ValidationReport report;
+  if (offGraph.empty()) {
+    report = validate(problem, plan, options);
+  } else {
+    report.valid = false;
+    report.errors = offGraph;
+  }
   if (const auto scene = sceneOption(args)) {
     for (std::string& e : roadmaps::checkObstacles(*scene, problem, plan)) {
       report.errors.push_back(std::move(e));

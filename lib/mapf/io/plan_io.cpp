@@ -21,10 +21,22 @@ using json::Value;
 
 /// Turns positions written in a plan file into vertices of the problem's graph; returns an
 /// error message (empty when fine) so each format can attach its own file:line.
+///
+/// A position that is well written but not on the graph (a blocked or outside cell, a point
+/// where no roadmap vertex is, a vertex id the graph does not have) makes the plan invalid,
+/// not the file malformed: when the reader is given a list for them (`offGraph`), each is
+/// recorded there as "FILE:LINE: agent i, step k: why" and its waypoint gets kNoVertex.
 class PositionResolver {
  public:
-  explicit PositionResolver(const Problem& p) : problem_(p) {
+  PositionResolver(const Problem& p, std::vector<std::string>* offGraph) : problem_(p), offGraph_(offGraph) {
     if (!p.onGrid()) lookup_.emplace(p.g());
+  }
+
+  /// Records an off-graph position when a list was given; false when it must be an error.
+  bool recordOffGraph(const std::string& file, int line, const std::string& what) const {
+    if (!offGraph_) return false;
+    offGraph_->push_back(InputError(file, line, what).what());
+    return true;
   }
 
   VertexId cell(double x, double y, std::string& error) const {
@@ -80,8 +92,16 @@ class PositionResolver {
 
  private:
   const Problem& problem_;
+  std::vector<std::string>* offGraph_;
   std::optional<VertexLookup> lookup_;
 };
+
+/// Whether a resolver's error says the position is off the graph (rather than malformed).
+bool offGraphError(const std::string& error) {
+  return error.find(" is blocked") != std::string::npos ||
+         error.find(" is outside the map") != std::string::npos ||
+         error.find(" is not the position of any roadmap vertex") != std::string::npos;
+}
 
 // ---------------------------------------------------------------------------------------
 // JSON plan
@@ -115,9 +135,13 @@ Waypoint readWaypoint(const json::Source& src, const Problem& problem,
   if (v) {
     fromId = v->isInteger() && std::fabs(v->asNumber()) < 2e9 ? static_cast<VertexId>(v->asNumber())
                                                              : src.integer(*v, what() + ": v");
-    if (!problem.g().valid(fromId))
-      src.fail(*v, what() + ": vertex " + std::to_string(fromId) + " is not in the graph (it has " +
-                       std::to_string(problem.g().numVertices()) + " vertices)");
+    if (!problem.g().valid(fromId)) {
+      const std::string why = what() + ": vertex " + std::to_string(fromId) + " is not in the graph (it has " +
+                              std::to_string(problem.g().numVertices()) + " vertices)";
+      if (!resolver.recordOffGraph(src.file, v->line(), why)) src.fail(*v, why);
+      w.v = kNoVertex;
+      return w;
+    }
   }
   if (!x && !y) {
     if (!v) src.fail(entry, what() + " needs a position: \"x\", \"y\" or \"v\"");
@@ -137,7 +161,11 @@ Waypoint readWaypoint(const json::Source& src, const Problem& problem,
   }
   std::string error;
   w.v = resolver.position(px, py, pz, error);
-  if (w.v == kNoVertex || !error.empty()) src.fail(*x, what() + ": " + error);
+  if (w.v == kNoVertex || !error.empty()) {
+    if (!(offGraphError(error) && resolver.recordOffGraph(src.file, x->line(), what() + ": " + error)))
+      src.fail(*x, what() + ": " + error);
+    w.v = kNoVertex;
+  }
   return w;
 }
 
@@ -163,7 +191,8 @@ TimedPath readJsonPath(const json::Source& src, const Problem& problem,
   return path;
 }
 
-Plan readJsonPlan(const std::string& text, const std::string& file, const Problem& problem) {
+Plan readJsonPlan(const std::string& text, const std::string& file, const Problem& problem,
+                  std::vector<std::string>* offGraph) {
   const json::Source src{file};
   const Value doc = json::parse(text, file);
   src.expect(doc, json::Type::Object, "the plan");
@@ -171,7 +200,7 @@ Plan readJsonPlan(const std::string& text, const std::string& file, const Proble
   const Value* agents = doc.find("agents");
   if (!agents) src.fail(doc, "the plan has no \"agents\"");
   src.expect(*agents, json::Type::Array, "\"agents\"");
-  const PositionResolver resolver(problem);
+  const PositionResolver resolver(problem, offGraph);
   const int n = problem.numAgents();
   std::vector<std::optional<TimedPath>> paths(n);
   std::vector<int> firstLine(n, 0);
@@ -202,7 +231,7 @@ Plan readJsonPlan(const std::string& text, const std::string& file, const Proble
 
 /// Reads "(x,y),(x,y),...," after the "t:" of one step line.
 std::vector<VertexId> readLacamStep(const std::string& file, int lineNo, const std::string& body,
-                                    const PositionResolver& resolver, int numAgents) {
+                                    const PositionResolver& resolver, int numAgents, size_t stepIndex) {
   std::vector<VertexId> step;
   size_t pos = 0;
   auto fail = [&](const std::string& msg) -> void { throw InputError(file, lineNo, msg); };
@@ -228,9 +257,12 @@ std::vector<VertexId> readLacamStep(const std::string& file, int lineNo, const s
     if (static_cast<int>(step.size()) >= numAgents)
       fail("more positions than the problem's " + std::to_string(numAgents) + " agents");
     std::string error;
-    const VertexId v = resolver.position(x, y, 0, error);
-    if (v == kNoVertex || !error.empty())
-      fail("agent " + std::to_string(step.size()) + ": " + error);
+    VertexId v = resolver.position(x, y, 0, error);
+    if (v == kNoVertex || !error.empty()) {
+      const std::string why = "agent " + std::to_string(step.size()) + ", step " + std::to_string(stepIndex) + ": " + error;
+      if (!(offGraphError(error) && resolver.recordOffGraph(file, lineNo, why))) fail("agent " + std::to_string(step.size()) + ": " + error);
+      v = kNoVertex;
+    }
     step.push_back(v);
     skipBlanks();
     if (pos < body.size()) {
@@ -262,8 +294,9 @@ void dropPaddingAtTargets(const Problem& problem, DiscretePlan& plan) {
   }
 }
 
-Plan readLacamPlan(const std::string& text, const std::string& file, const Problem& problem) {
-  const PositionResolver resolver(problem);
+Plan readLacamPlan(const std::string& text, const std::string& file, const Problem& problem,
+                   std::vector<std::string>* offGraph) {
+  const PositionResolver resolver(problem, offGraph);
   const int n = problem.numAgents();
   std::istringstream in(text);
   std::string line;
@@ -296,7 +329,7 @@ Plan readLacamPlan(const std::string& text, const std::string& file, const Probl
     const std::string expected = std::to_string(steps.size());
     if (colon == std::string::npos || stepText != expected)
       throw InputError(file, lineNo, "expected step line '" + expected + ":(x,y),...', got '" + line + "'");
-    steps.push_back(readLacamStep(file, lineNo, line.substr(colon + 1), resolver, n));
+    steps.push_back(readLacamStep(file, lineNo, line.substr(colon + 1), resolver, n, steps.size()));
   }
   if (!inSolution) throw InputError(file, lineNo, "no 'solution=' line");
   if (steps.empty()) throw InputError(file, lineNo, "no time steps after 'solution='");
@@ -327,13 +360,16 @@ std::string waypointText(const Problem& problem, const Waypoint& w) {
 
 }  // namespace
 
-Plan readPlan(const std::string& path, const Problem& problem) {
+Plan readPlan(const std::string& path, const Problem& problem) { return readPlan(path, problem, nullptr); }
+
+Plan readPlan(const std::string& path, const Problem& problem, std::vector<std::string>* offGraph) {
   const std::string text = json::readTextFile(path);
   size_t first = 0;
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) first = 3;  // byte order mark
   first = text.find_first_not_of(" \t\r\n", first);
   if (first == std::string::npos) throw InputError(path, 0, "the plan file is empty");
-  return text[first] == '{' ? readJsonPlan(text, path, problem) : readLacamPlan(text, path, problem);
+  return text[first] == '{' ? readJsonPlan(text, path, problem, offGraph)
+                              : readLacamPlan(text, path, problem, offGraph);
 }
 
 std::string jsonPlanText(const Problem& problem, const Plan& plan) {

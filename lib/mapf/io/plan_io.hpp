@@ -22,6 +22,7 @@
 //   path's trailing run at its target is padding: the agent is gone after the run's first
 //   step.
 #include <string>
+#include <vector>
 
 #include <mapf/model/plan.hpp>
 #include <mapf/model/problem.hpp>
@@ -31,6 +32,13 @@ namespace mapf {
 /// Reads a plan for `problem` (positions are resolved to its vertices). Throws InputError
 /// (file:line) on malformed files or positions that are not vertices of the graph.
 Plan readPlan(const std::string& path, const Problem& problem);
+
+/// The same, except that positions which are well written but not on the graph (a blocked or
+/// outside cell, a point where no roadmap vertex is, a vertex id the graph does not have) are
+/// not errors: each is appended to `offGraph` as "FILE:LINE: agent i, step k: why" and its
+/// waypoint gets kNoVertex. Such a plan cannot be carried out: `mapf validate` reports it
+/// invalid (exit 1) with these reasons, where a malformed file is bad input (exit 2).
+Plan readPlan(const std::string& path, const Problem& problem, std::vector<std::string>* offGraph);
 
 /// Writes mapf's JSON plan, one agent per line: "t", "x", "y" on grids; "t", "x", "y"[, "z"],
 /// "v" on roadmaps; integral times as integers, others at round-trip precision.
