@@ -96,7 +96,7 @@ if(MAPF_BUILD_TESTS)
   if(TARGET mapf_roadmaps)
     target_link_libraries(mapf_tests PRIVATE mapf_roadmaps)
   endif()
-  # Tests find ../shared/data and the mapf binary through these.
+  # Tests find data/benchmarks (the bundled sample) and the mapf binary through these.
   target_compile_definitions(mapf_tests PRIVATE
     MAPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     MAPF_BINARY="$<TARGET_FILE:mapf>")

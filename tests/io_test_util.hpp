@@ -1,6 +1,6 @@
 #pragma once
-// Helpers for the file-format tests: fixture paths, scratch files, and checking that a
-// reader rejects a file with an InputError naming the right file:line.
+// Helpers for the file-format tests: fixture and benchmark-sample paths, scratch files, and
+// checking that a reader rejects a file with an InputError naming the right file:line.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -15,7 +15,9 @@ namespace mapf::testing {
 
 inline std::string sourceDir() { return MAPF_SOURCE_DIR; }
 inline std::string fixture(const std::string& name) { return sourceDir() + "/tests/data/io/" + name; }
-inline std::string sharedData(const std::string& rel) { return sourceDir() + "/../shared/data/" + rel; }
+/// A file of the benchmark sample bundled under data/benchmarks/, which has the layout of the
+/// full sets (bench/fetch-data.sh): benchmarkData("movingai/maps/den520d.map").
+inline std::string benchmarkData(const std::string& rel) { return sourceDir() + "/data/benchmarks/" + rel; }
 
 /// A scratch directory for this test process (tests may run in parallel processes),
 /// removed when the process ends.

@@ -144,6 +144,6 @@ TEST(BenchCsv, SortRowsByScenarioThenAgents) {
 }
 
 TEST(BenchCsv, MapNameDropsDirectoryAndExtension) {
-  EXPECT_EQ(mapName("../shared/data/movingai/maps/random-32-32-10.map"), "random-32-32-10");
+  EXPECT_EQ(mapName("data/benchmarks/movingai/maps/random-32-32-10.map"), "random-32-32-10");
   EXPECT_EQ(mapName("den520d"), "den520d");
 }

@@ -14,14 +14,15 @@
 #include <mapf/io/movingai.hpp>
 #include <mapf/util/input_error.hpp>
 #include <mapf/validate/continuous_validator.hpp>
+#include "io_test_util.hpp"
 
 using namespace mapf;
 
 namespace {
 
 const std::string kSource = MAPF_SOURCE_DIR;
-const std::string kCcbs = kSource + "/../shared/data/ccbs/";
-const std::string kMovingAi = kSource + "/../shared/data/movingai/";
+const std::string kCcbs = mapf::testing::benchmarkData("ccbs/");
+const std::string kMovingAi = mapf::testing::benchmarkData("movingai/");
 const std::string kFixtures = kSource + "/tests/data/ccbs/";
 
 void expectSameMap(const GridMap& a, const GridMap& b) {
@@ -271,7 +272,7 @@ TEST(CcbsXml, WrittenLogHasContinuousCbsLayoutAndReadsBack) {
   path.insert(path.begin(), {Waypoint{0, first.v}, Waypoint{1, first.v}});
   path.push_back({path.back().t + 5, path.back().v});
 
-  const std::string out = testing::TempDir() + "ccbs_log_test.xml";
+  const std::string out = ::testing::TempDir() + "ccbs_log_test.xml";
   writeCcbsLog(out, p, theirs.plan, 0.5);
   const std::string text = ccbsLogText(p, theirs.plan, 0.5);
   EXPECT_EQ(text.find("<?xml version=\"1.0\" ?>"), 0u) << text.substr(0, 60);
@@ -360,7 +361,7 @@ TEST(CcbsXml, LogStartsWithACopyOfTheTaskFile) {
   EXPECT_EQ(logs, 1u);
   EXPECT_NE(text.find("time=\"1.25\""), std::string::npos);
 
-  const std::string out = testing::TempDir() + "ccbs_log_copy_test.xml";
+  const std::string out = ::testing::TempDir() + "ccbs_log_copy_test.xml";
   writeCcbsLog(out, p, theirs.plan, 1.25, kCcbs + "Examples/grid_task.xml");
   EXPECT_EQ(readCcbsTasks(out).size(), 13u);  // a log is also a task file
   const CcbsLog back = readCcbsLog(out, p);

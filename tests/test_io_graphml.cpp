@@ -8,7 +8,7 @@
 using namespace mapf;
 using mapf::testing::expectInputError;
 using mapf::testing::fixture;
-using mapf::testing::sharedData;
+using mapf::testing::benchmarkData;
 using mapf::testing::writeScratch;
 
 namespace {
@@ -85,7 +85,7 @@ TEST(IoGraphMl, Reads3dDirected) {
 }
 
 TEST(IoGraphMl, ReadsContinuousCbsRoadmaps) {
-  const Graph ex = readGraphMl(sharedData("ccbs/Examples/roadmap.xml"));
+  const Graph ex = readGraphMl(benchmarkData("ccbs/Examples/roadmap.xml"));
   EXPECT_EQ(ex.numVertices(), 170);
   EXPECT_EQ(ex.position(0).x, 70);
   EXPECT_EQ(ex.position(0).y, 182);
@@ -95,17 +95,17 @@ TEST(IoGraphMl, ReadsContinuousCbsRoadmaps) {
   EXPECT_TRUE(ex.hasEdge(155, 89));
   EXPECT_EQ(ex.edgeWeight(89, 155), 1.0);  // the file's (OMPL default) weight
 
-  const Graph len = readGraphMl(sharedData("ccbs/Examples/roadmap.xml"), EdgeWeights::Euclidean);
+  const Graph len = readGraphMl(benchmarkData("ccbs/Examples/roadmap.xml"), EdgeWeights::Euclidean);
   EXPECT_DOUBLE_EQ(*len.edgeWeight(89, 155), len.distance(89, 155));
 
-  const Graph sparse = readGraphMl(sharedData("ccbs/Instances/roadmaps/sparse/map.xml"));
+  const Graph sparse = readGraphMl(benchmarkData("ccbs/Instances/roadmaps/sparse/map.xml"));
   EXPECT_EQ(sparse.numVertices(), 170);
   // n85 and n120 sit at the same point, joined both ways by an edge of length 0.
   const Graph sparseLen =
-      readGraphMl(sharedData("ccbs/Instances/roadmaps/sparse/map.xml"), EdgeWeights::Euclidean);
+      readGraphMl(benchmarkData("ccbs/Instances/roadmaps/sparse/map.xml"), EdgeWeights::Euclidean);
   EXPECT_EQ(sparseLen.edgeWeight(85, 120), 0.0);
   EXPECT_EQ(sparseLen.edgeWeight(120, 85), 0.0);
-  const Graph dense = readGraphMl(sharedData("ccbs/Instances/roadmaps/dense/map.xml"));
+  const Graph dense = readGraphMl(benchmarkData("ccbs/Instances/roadmaps/dense/map.xml"));
   EXPECT_EQ(dense.numVertices(), 878);
   EXPECT_GT(dense.numEdges(), sparse.numEdges());
   // Every edge is listed both ways.
@@ -211,11 +211,11 @@ TEST(IoGraphMl, WriteReadRoundTrip) {
 
   // Continuous-CBS roadmaps survive a round trip, with file weights and with lengths
   // (including the zero-length edge of the sparse roadmap).
-  const Graph ccbs = readGraphMl(sharedData("ccbs/Examples/roadmap.xml"));
+  const Graph ccbs = readGraphMl(benchmarkData("ccbs/Examples/roadmap.xml"));
   writeGraphMl(path, ccbs);
   expectSameGraph(ccbs, readGraphMl(path));
   const Graph lengths =
-      readGraphMl(sharedData("ccbs/Instances/roadmaps/sparse/map.xml"), EdgeWeights::Euclidean);
+      readGraphMl(benchmarkData("ccbs/Instances/roadmaps/sparse/map.xml"), EdgeWeights::Euclidean);
   writeGraphMl(path, lengths);
   expectSameGraph(lengths, readGraphMl(path));
 }

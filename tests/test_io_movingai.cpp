@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include <mapf/io/grid_problem.hpp>
 #include <mapf/io/movingai.hpp>
@@ -9,14 +10,16 @@
 
 using namespace mapf;
 using mapf::testing::expectInputError;
-using mapf::testing::sharedData;
+using mapf::testing::benchmarkData;
+using mapf::testing::sourceDir;
 using mapf::testing::writeScratch;
 
 namespace {
 
+// The maps of the bundled benchmark sample (data/benchmarks/movingai/maps).
 std::vector<std::string> benchmarkMapNames() {
   std::vector<std::string> names;
-  const std::string dir = sharedData("movingai/maps");
+  const std::string dir = benchmarkData("movingai/maps");
   if (!std::filesystem::is_directory(dir)) return names;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".map") names.push_back(e.path().stem().string());
@@ -24,17 +27,50 @@ std::vector<std::string> benchmarkMapNames() {
   return names;
 }
 
+// The lowest-numbered random scenario of `name` in the sample ("" when there is none).
+std::string firstBundledScenario(const std::string& name) {
+  for (int n = 1; n <= 25; ++n) {
+    const std::string path = benchmarkData("movingai/scen-random/" + name + "-random-" +
+                                           std::to_string(n) + ".scen");
+    if (std::filesystem::exists(path)) return path;
+  }
+  return "";
+}
+
+// The paths of bench/data-manifest.sha256 (the full sets that bench/fetch-data.sh checks).
+std::vector<std::string> manifestPaths() {
+  std::ifstream in(sourceDir() + "/bench/data-manifest.sha256");
+  std::vector<std::string> paths;
+  for (std::string hash, path; in >> hash >> path;) paths.push_back(path);
+  return paths;
+}
+
 }  // namespace
 
-TEST(IoMovingAi, BenchmarkHas33Maps) { EXPECT_EQ(benchmarkMapNames().size(), 33u); }
+// The sample holds the maps the tests use; all are maps of the full benchmark, which has 33.
+TEST(IoMovingAi, BundledMapsArePartOfThe33MapBenchmark) {
+  const std::vector<std::string> expected = {
+      "brc202d",        "den520d",         "empty-16-16", "ost003d", "random-32-32-10",
+      "random-32-32-20", "room-64-64-8", "warehouse-10-20-10-2-2"};
+  EXPECT_EQ(benchmarkMapNames(), expected);
+  const std::vector<std::string> manifest = manifestPaths();
+  const auto isMap = [](const std::string& p) {
+    return p.rfind("movingai/maps/", 0) == 0 && p.size() > 4 && p.substr(p.size() - 4) == ".map";
+  };
+  EXPECT_EQ(std::count_if(manifest.begin(), manifest.end(), isMap), 33);
+  for (const std::string& name : benchmarkMapNames())
+    EXPECT_NE(std::find(manifest.begin(), manifest.end(), "movingai/maps/" + name + ".map"),
+              manifest.end())
+        << name;
+}
 
 class IoMovingAiMap : public ::testing::TestWithParam<std::string> {};
 
-// Every benchmark map loads, and the first random scenario of each yields agents on
+// Every bundled benchmark map loads, and its first bundled random scenario yields agents on
 // passable cells for all of its rows.
 TEST_P(IoMovingAiMap, LoadsMapAndScenario) {
   const std::string name = GetParam();
-  const std::string mapPath = sharedData("movingai/maps/" + name + ".map");
+  const std::string mapPath = benchmarkData("movingai/maps/" + name + ".map");
   const GridMap map = readMovingAiMap(mapPath);
   EXPECT_GT(map.width(), 0);
   EXPECT_GT(map.height(), 0);
@@ -43,7 +79,8 @@ TEST_P(IoMovingAiMap, LoadsMapAndScenario) {
   const auto grid = std::make_shared<const Grid>(map, 4);
   EXPECT_EQ(grid->graph().numVertices(), map.numPassable());
 
-  const std::string scenPath = sharedData("movingai/scen-random/" + name + "-random-1.scen");
+  const std::string scenPath = firstBundledScenario(name);
+  ASSERT_FALSE(scenPath.empty()) << "no random scenario of " << name << " in the sample";
   const auto tasks = readMovingAiScenario(scenPath);
   ASSERT_FALSE(tasks.empty());
   EXPECT_EQ(tasks[0].mapName, name + ".map");
@@ -76,8 +113,8 @@ TEST(IoMovingAi, CellCharacters) {
 }
 
 TEST(IoMovingAi, LoadGridProblemTakesTheFirstRows) {
-  const Problem p = loadGridProblem(sharedData("movingai/maps/random-32-32-10.map"),
-                                    sharedData("movingai/scen-random/random-32-32-10-random-1.scen"), 2);
+  const Problem p = loadGridProblem(benchmarkData("movingai/maps/random-32-32-10.map"),
+                                    benchmarkData("movingai/scen-random/random-32-32-10-random-1.scen"), 2);
   ASSERT_EQ(p.numAgents(), 2);
   // Row 1 of the scenario: start (11, 6), goal (7, 18).
   EXPECT_EQ(p.agents[0].start, p.grid->vertexAt(11, 6));

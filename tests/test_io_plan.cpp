@@ -291,7 +291,7 @@ TEST(IoPlan, CoincidentRoadmapVerticesNeedV) {
   // Continuous-CBS's sparse roadmap has vertices 85 and 120 at one point, joined by an edge
   // of length 0: a written plan (with "v") reads back, a position alone is ambiguous.
   auto graph = std::make_shared<const Graph>(
-      readGraphMl(mapf::testing::sharedData("ccbs/Instances/roadmaps/sparse/map.xml"), EdgeWeights::Euclidean));
+      readGraphMl(mapf::testing::benchmarkData("ccbs/Instances/roadmaps/sparse/map.xml"), EdgeWeights::Euclidean));
   std::vector<Agent> agents(1);
   agents[0].start = 85;
   agents[0].goal = 120;

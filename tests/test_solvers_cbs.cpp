@@ -7,6 +7,7 @@
 #include <string>
 
 #include <mapf/io/grid_problem.hpp>
+#include "io_test_util.hpp"
 #include "plan_check.hpp"
 #include "random_instances.hpp"
 #include <mapf/solvers/builtin_solvers.hpp>
@@ -16,6 +17,7 @@
 #include "tiny_grids.hpp"
 
 using namespace mapf;
+using mapf::testing::benchmarkData;
 
 namespace {
 
@@ -198,7 +200,7 @@ TEST(SolversCbs, StatisticsAreFilled) {
 }
 
 TEST(SolversCbs, SolvesRandom32x32With20Agents) {
-  const std::string data = std::string(MAPF_SOURCE_DIR) + "/../shared/data/movingai/";
+  const std::string data = benchmarkData("movingai/");
   const Problem p = loadGridProblem(data + "maps/random-32-32-10.map",
                                     data + "scen-random/random-32-32-10-random-1.scen", 20);
   const SolveResult r = cbsOn(p, 30);
@@ -224,7 +226,7 @@ TEST(SolversCbs, NoAgentsAndOneAgent) {
 }
 
 TEST(SolversCbs, TinyTimeLimitOnAHardInstance) {
-  const std::string data = std::string(MAPF_SOURCE_DIR) + "/../shared/data/movingai/";
+  const std::string data = benchmarkData("movingai/");
   const Problem p = loadGridProblem(data + "maps/random-32-32-10.map",
                                     data + "scen-random/random-32-32-10-random-1.scen", 150);
   const Deadline deadline = Deadline::in(0.1);
@@ -236,7 +238,7 @@ TEST(SolversCbs, TinyTimeLimitOnAHardInstance) {
 // Sum of costs against the published optima (SAT encodings; vertex, edge and swapping
 // forbidden, stay at target): the rows with at most 10 agents of scenarios 1-3.
 TEST(SolversCbs, MatchesPublishedOptimaOnMovingAiSample) {
-  const std::string data = std::string(MAPF_SOURCE_DIR) + "/../shared/data/";
+  const std::string data = benchmarkData("");
   std::ifstream csv(data + "reference/svancaj_sat_optimal_soc_movingai.csv");
   ASSERT_TRUE(csv.good());
   std::string line;

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "continuous_plan_check.hpp"
+#include "io_test_util.hpp"
 #include <mapf/io/ccbs_xml.hpp>
 #include <mapf/io/graphml.hpp>
 #include <mapf/io/grid_problem.hpp>
@@ -14,10 +15,9 @@
 #include <mapf/validate/continuous_validator.hpp>
 
 using namespace mapf;
+using mapf::testing::benchmarkData;
 
 namespace {
-
-std::string dataPath(const std::string& rel) { return std::string(MAPF_SOURCE_DIR) + "/" + rel; }
 
 SolveResult runCcbs(const Problem& p, double seconds = 20,
                     std::vector<std::pair<std::string, std::string>> params = {}) {
@@ -31,8 +31,8 @@ SolveResult runCcbs(const Problem& p, double seconds = 20,
 }  // namespace
 
 TEST(SolversCcbs, Empty16x16TenAgents) {
-  Problem p = loadGridProblem(dataPath("../shared/data/movingai/maps/empty-16-16.map"),
-                              dataPath("../shared/data/movingai/scen-random/empty-16-16-random-1.scen"),
+  Problem p = loadGridProblem(benchmarkData("movingai/maps/empty-16-16.map"),
+                              benchmarkData("movingai/scen-random/empty-16-16-random-1.scen"),
                               10, 8);
   for (Agent& a : p.agents) a.radius = std::sqrt(2.0) / 4;
   SolveResult r = runCcbs(p);
@@ -181,8 +181,8 @@ TEST(SolversCcbs, MakespanObjective) {
 
 TEST(SolversCcbs, OptionsAgreeOnOptimum) {
   // Every combination of the options must find the same optimal sum of costs.
-  Problem p = loadGridProblem(dataPath("../shared/data/movingai/maps/empty-16-16.map"),
-                              dataPath("../shared/data/movingai/scen-random/empty-16-16-random-1.scen"),
+  Problem p = loadGridProblem(benchmarkData("movingai/maps/empty-16-16.map"),
+                              benchmarkData("movingai/scen-random/empty-16-16-random-1.scen"),
                               12, 8);
   for (Agent& a : p.agents) a.radius = std::sqrt(2.0) / 4;
   double ref = -1;
@@ -202,7 +202,7 @@ TEST(SolversCcbs, OptionsAgreeOnOptimum) {
 TEST(SolversCcbs, OptionsAgreeOnOptimumOnARoadmap) {
   // Continuous-CBS's sparse roadmap (170 nodes), its first task's first 6 agents: every
   // combination of the options finds the same sum of costs.
-  const std::string dir = dataPath("../shared/data/ccbs/Instances/roadmaps/sparse/");
+  const std::string dir = benchmarkData("ccbs/Instances/roadmaps/sparse/");
   auto g = std::make_shared<const Graph>(readGraphMl(dir + "map.xml", EdgeWeights::Euclidean));
   Problem p = makeGraphProblem(g, readCcbsAgents(dir + "1_task.xml", *g, 6, std::sqrt(2.0) / 4));
   // (cardinal and heuristic both off is plain CCBS: too slow here for a unit test.)
@@ -235,7 +235,7 @@ TEST(SolversCcbs, SwapAlongALongChainOfTheSparseRoadmap) {
   // a detour of 37.8, and every split before that gains about 2r = 0.71. Continuous-CBS's
   // logged flowtime for this pair is 212.81335181543821. Before the full-delay split, nested
   // landmarks and the swap split this took more than 100,000 high-level nodes.
-  const std::string dir = dataPath("../shared/data/ccbs/Instances/roadmaps/sparse/");
+  const std::string dir = benchmarkData("ccbs/Instances/roadmaps/sparse/");
   auto g = std::make_shared<const Graph>(readGraphMl(dir + "map.xml", EdgeWeights::Euclidean));
   std::vector<Agent> all = readCcbsAgents(dir + "3_task.xml", *g, 18, std::sqrt(2.0) / 4);
   Problem p = makeGraphProblem(g, {all[4], all[17]});
@@ -264,8 +264,8 @@ TEST(SolversCcbs, StatusesAndRefusals) {
   f.rules.objective = Objective::SumOfFuel;
   EXPECT_EQ(runCcbs(f).status, SolveStatus::Error);
   // An expired deadline.
-  Problem e = loadGridProblem(dataPath("../shared/data/movingai/maps/empty-16-16.map"),
-                              dataPath("../shared/data/movingai/scen-random/empty-16-16-random-1.scen"),
+  Problem e = loadGridProblem(benchmarkData("movingai/maps/empty-16-16.map"),
+                              benchmarkData("movingai/scen-random/empty-16-16-random-1.scen"),
                               20, 8);
   for (Agent& a : e.agents) a.radius = std::sqrt(2.0) / 4;
   EXPECT_EQ(runCcbs(e, 1e-9).status, SolveStatus::Timeout);
@@ -274,14 +274,14 @@ TEST(SolversCcbs, StatusesAndRefusals) {
 TEST(SolversCcbs, ContinuousCbsExampleAndInstance) {
   // Continuous-CBS's shipped example (13 agents, k = 8, radius sqrt2/4): its log's flowtime is
   // an upper bound on the optimal sum of costs.
-  const std::string ex = dataPath("../shared/data/ccbs/Examples/");
+  const std::string ex = benchmarkData("ccbs/Examples/");
   const CcbsConfig cfg = readCcbsConfig(ex + "config.xml");
   Problem p = loadCcbsGridProblem(ex + "grid_map.xml", ex + "grid_task.xml", -1, cfg);
   SolveResult r = runCcbs(p);
   expectValid(p, r);
   EXPECT_LE(r.costs.soc, 83.497474683058329 + 1e-6);
   // An AAAI-21 benchmark task on empty-16-16 with 10 agents.
-  const std::string in = dataPath("../shared/data/ccbs/Instances/empty-16-16-random/");
+  const std::string in = benchmarkData("ccbs/Instances/empty-16-16-random/");
   Problem q = loadCcbsGridProblem(in + "map.xml", in + "empty-16-16-random-1.xml", 10, cfg);
   SolveResult s = runCcbs(q);
   expectValid(q, s);

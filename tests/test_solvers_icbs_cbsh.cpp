@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <mapf/io/grid_problem.hpp>
+#include "io_test_util.hpp"
 #include "plan_check.hpp"
 #include "random_instances.hpp"
 #include <mapf/search/distance_table.hpp>
@@ -24,6 +25,7 @@
 #include "tiny_grids.hpp"
 
 using namespace mapf;
+using mapf::testing::benchmarkData;
 
 namespace {
 
@@ -218,7 +220,7 @@ TEST(SolversIcbsCbsh, UnknownHeuristicIsAnError) {
 // Sum of costs against the published optima (vertex, edge, swapping forbidden, stay at
 // target): rows with at most 20 agents of scenario 1.
 TEST(SolversIcbsCbsh, MatchPublishedOptimaOnMovingAiSample) {
-  const std::string data = std::string(MAPF_SOURCE_DIR) + "/../shared/data/";
+  const std::string data = benchmarkData("");
   std::ifstream csv(data + "reference/svancaj_sat_optimal_soc_movingai.csv");
   ASSERT_TRUE(csv.good());
   std::string line;
@@ -249,7 +251,7 @@ TEST(SolversIcbsCbsh, MatchPublishedOptimaOnMovingAiSample) {
     }
     ++checked;
   }
-  EXPECT_GE(checked, 6);
+  EXPECT_EQ(checked, 12);  // 5, 10, 15 and 20 agents on brc202d, den520d, ost003d
 }
 
 // Rectangle reasoning on an open grid where two agents cross: the barriers replace the vertex

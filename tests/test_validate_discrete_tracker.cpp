@@ -1,5 +1,5 @@
 // The discrete validator on published plans: MAPF Tracker solutions for random-32-32-20
-// (../shared/data/reference/mapf-tracker-samples), written by other solvers, with their
+// (data/benchmarks/reference/mapf-tracker-samples), written by other solvers, with their
 // published sums of costs. Plans are move strings per agent: u = row+1, d = row-1,
 // l = column-1, r = column+1, w = wait.
 #include <gtest/gtest.h>
@@ -12,12 +12,13 @@
 
 #include <mapf/io/grid_problem.hpp>
 #include <mapf/validate/discrete_validator.hpp>
+#include "io_test_util.hpp"
 
 using namespace mapf;
 
 namespace {
 
-const std::string kData = std::string(MAPF_SOURCE_DIR) + "/../shared/data/";
+const std::string kData = mapf::testing::benchmarkData("");
 const std::string kMap = kData + "movingai/maps/random-32-32-20.map";
 const std::string kScen = kData + "movingai/scen-random/random-32-32-20-random-1.scen";
 const std::string kTracker = kData + "reference/mapf-tracker-samples/";
