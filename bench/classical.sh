@@ -5,9 +5,9 @@
 #
 #   bench/classical.sh [SOLVER] [TIME_LIMIT] [PARAM ...]     e.g. bench/classical.sh cbsh 10
 #
-# Environment: MAPF_BIN (default build/mapf), DATA (default ../shared/data), OUT (result
-# folder, default bench-classical-SOLVER), JOBS (default 1), MAX_AGENTS (optional), MAPS (the
-# map names, default the six above),
+# Environment: MAPF_BIN (default build/mapf), MAPF_DATA (the data folder, see bench/data-dir.sh;
+# DATA, if set, is taken as MAPF_DATA), OUT (result folder, default bench-classical-SOLVER),
+# JOBS (default 1), MAX_AGENTS (optional), MAPS (the map names, default the six above),
 # CBSH2RTC_BIN: path to a CBSH2-RTC binary built elsewhere; when set, the same instances are
 # also run with it (by its own command line, CPU-time limit) and its solved counts printed.
 set -euo pipefail
@@ -16,10 +16,16 @@ SOLVER=${1:-cbsh}
 LIMIT=${2:-10}
 shift $(( $# > 2 ? 2 : $# ))
 MAPF_BIN=${MAPF_BIN:-build/mapf}
-DATA=${DATA:-../shared/data}
+if [ -n "${DATA:-}" ]; then MAPF_DATA=$DATA; fi
+. bench/data-dir.sh
+DATA=$MAPF_DATA
 OUT=${OUT:-bench-classical-$SOLVER}
 JOBS=${JOBS:-1}
 MAPS=${MAPS:-"random-32-32-20 room-32-32-4 maze-32-32-2 den312d warehouse-10-20-10-2-1 empty-32-32"}
+for m in $MAPS; do
+  mapf_data_require "movingai/maps/$m.map"
+  for i in 1 2 3 4 5; do mapf_data_require "movingai/scen-random/$m-random-$i.scen"; done
+done
 mkdir -p "$OUT"
 params=()
 for p in "$@"; do params+=(--param "$p"); done

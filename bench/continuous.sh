@@ -13,7 +13,8 @@
 #   MAPF_BIN   mapf binary (default build/mapf, built in Release if missing)
 #   CCBS_BIN   a Continuous-CBS binary: when set, it runs side by side on the same tasks
 #              (`CCBS map.xml task.xml config.xml`; its log goes to a temporary directory)
-#   DATA       the instances (default ../shared/data/ccbs/Instances)
+#   MAPF_DATA  the data folder (see bench/data-dir.sh); the instances are its ccbs/Instances
+#   DATA       the instances folder itself, when set (instead of MAPF_DATA/ccbs/Instances)
 #   SUPER_DENSE_DIR  where roadmaps.zip's super-dense folder is (default: unzipped into /tmp)
 # Prints, per family and agent count: tasks solved by each solver, mean runtime over the
 # tasks both solved, the runtime ratio (mapf / Continuous-CBS), and the sum-of-costs
@@ -22,7 +23,12 @@ set -e
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 MAPF_BIN=${MAPF_BIN:-$ROOT/build/mapf}
-DATA=${DATA:-$ROOT/../shared/data/ccbs/Instances}
+if [ -n "${DATA:-}" ]; then
+  echo "bench: instances from $DATA (DATA)" >&2
+else
+  . bench/data-dir.sh
+  DATA=$MAPF_DATA/ccbs/Instances
+fi
 if [ ! -x "$MAPF_BIN" ]; then
   [ -f build/CMakeCache.txt ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build build --target mapf -j2 >/dev/null
