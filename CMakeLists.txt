@@ -103,3 +103,9 @@ if(MAPF_BUILD_TESTS)
   add_dependencies(mapf_tests mapf)
   gtest_discover_tests(mapf_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endif()
+
+# bench/fetch-data.sh against a file:// mirror made from data/benchmarks (no network).
+if(MAPF_BUILD_TESTS)
+  add_test(NAME FetchData.FileMirrorOfTheBundledSample
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/fetch_data_test.sh ${CMAKE_SOURCE_DIR})
+endif()
