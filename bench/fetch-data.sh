@@ -49,9 +49,15 @@ for tool in curl python3 sha256sum; do
 done
 [ -f "$manifest" ] || { echo "fetch-data: $manifest: no such manifest" >&2; exit 2; }
 manifest=$(cd "$(dirname "$manifest")" && pwd)/$(basename "$manifest")
+bad=$(grep -nEv '^([0-9a-fA-F]{64} [ *][^/].*)?$' "$manifest" | head -n 1 || true)
+[ -n "$bad" ] || bad=$(grep -nE '[ */]\.\.(/|$)' "$manifest" | head -n 1 || true)
+if [ -n "$bad" ]; then
+  echo "fetch-data: $manifest:${bad%%:*}: expected 'SHA256  PATH', PATH relative to DEST" >&2
+  exit 2
+fi
 
 # The top folders the manifest fills (movingai, ccbs): none may exist in DEST yet.
-tops=$(awk 'NF { split($2, p, "/"); print p[1] }' "$manifest" | sort -u)
+tops=$(awk 'NF { sub(/^\*/, "", $2); split($2, p, "/"); print p[1] }' "$manifest" | sort -u)
 [ -n "$tops" ] || { echo "fetch-data: $manifest lists no files" >&2; exit 2; }
 created=""
 [ -d "$dest" ] || created=yes
@@ -77,15 +83,15 @@ fetch() {  # URL FILE
   fi
 }
 archives=()
-if grep -q '  movingai/maps/' "$manifest"; then
+if grep -Eq '[ *]movingai/maps/' "$manifest"; then
   fetch "$movingai_url/mapf-map.zip" "$stage/download/mapf-map.zip"
   archives+=(movingai-maps="$stage/download/mapf-map.zip")
 fi
-if grep -q '  movingai/scen-random/' "$manifest"; then
+if grep -Eq '[ *]movingai/scen-random/' "$manifest"; then
   fetch "$movingai_url/mapf-scen-random.zip" "$stage/download/mapf-scen-random.zip"
   archives+=(movingai-scen="$stage/download/mapf-scen-random.zip")
 fi
-if grep -q '  ccbs/' "$manifest"; then
+if grep -Eq '[ *]ccbs/' "$manifest"; then
   fetch "$ccbs_url" "$stage/download/continuous-cbs.zip"
   archives+=(ccbs="$stage/download/continuous-cbs.zip")
 fi
@@ -101,10 +107,10 @@ with open(manifest) as f:
     for n, line in enumerate(f, 1):
         if not line.strip():
             continue
-        digest, _, path = line.rstrip("\n").partition("  ")
-        if len(digest) != 64 or not path or path.startswith("/") or ".." in path.split("/"):
-            sys.exit(f"fetch-data: {manifest}:{n}: expected 'SHA256  PATH'")
-        wanted[path] = digest.lower()
+        m = re.fullmatch(r"([0-9a-fA-F]{64}) [ *](.+)", line.rstrip("\n"))
+        if not m or m.group(2).startswith("/") or ".." in m.group(2).split("/"):
+            sys.exit(f"fetch-data: {manifest}:{n}: expected 'SHA256  PATH' (PATH relative)")
+        wanted[m.group(2)] = m.group(1).lower()
 
 found = {}  # path in DEST -> bytes
 
