@@ -96,10 +96,16 @@ if(MAPF_BUILD_TESTS)
   if(TARGET mapf_roadmaps)
     target_link_libraries(mapf_tests PRIVATE mapf_roadmaps)
   endif()
-  # Tests find ../shared/data and the mapf binary through these.
+  # Tests find data/benchmarks (the bundled sample) and the mapf binary through these.
   target_compile_definitions(mapf_tests PRIVATE
     MAPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     MAPF_BINARY="$<TARGET_FILE:mapf>")
   add_dependencies(mapf_tests mapf)
   gtest_discover_tests(mapf_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endif()
+
+# bench/fetch-data.sh against a file:// mirror made from data/benchmarks (no network).
+if(MAPF_BUILD_TESTS)
+  add_test(NAME FetchData.FileMirrorOfTheBundledSample
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/fetch_data_test.sh ${CMAKE_SOURCE_DIR})
 endif()
