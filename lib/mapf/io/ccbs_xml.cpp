@@ -186,6 +186,16 @@ GridMap readCcbsMap(const std::string& path) {
   checkGridAttribute(path, grid, "width", w);
   checkGridAttribute(path, grid, "height", h);
 
+  // Rows are counted before the grid is made: a map that declares a huge size costs only
+  // what the file holds.
+  int rows = 0;
+  for (const XMLElement* row = grid->FirstChildElement("row"); row; row = row->NextSiblingElement("row")) ++rows;
+  if (rows < h)
+    throw InputError(path, grid->GetLineNum(),
+                     "<grid> has " + std::to_string(rows) + " rows, expected height " + std::to_string(h));
+  if (static_cast<long long>(w) * h > std::numeric_limits<int>::max())
+    throw InputError(path, grid->GetLineNum(),
+                     "a map of " + std::to_string(w) + " x " + std::to_string(h) + " cells is too large");
   GridMap out(w, h);
   int i = 0;
   for (const XMLElement* row = grid->FirstChildElement(); row; row = row->NextSiblingElement()) {
@@ -285,7 +295,7 @@ std::vector<Agent> readCcbsAgents(const std::string& path, const Grid& grid, int
       return v;
     };
     const auto fromId = [&](int id, const char* what) {
-      if (id < 0 || id >= width * grid.map().height())
+      if (id < 0 || static_cast<long long>(id) >= static_cast<long long>(width) * grid.map().height())
         throw InputError(path, t.line,
                          std::string(what) + " id " + std::to_string(id) + " is outside the map");
       return vertex(id / width, id % width, what);

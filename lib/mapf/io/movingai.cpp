@@ -1,6 +1,7 @@
 #include <mapf/io/movingai.hpp>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <mapf/util/input_error.hpp>
@@ -64,21 +65,30 @@ GridMap readMovingAiMap(const std::string& path) {
   if (!sawType) throw InputError(path, lineNo, "header has no 'type' line");
   if (height < 0) throw InputError(path, lineNo, "header has no 'height' line");
   if (width < 0) throw InputError(path, lineNo, "header has no 'width' line");
-  GridMap map(width, height);
+  // The rows are read before the grid is made, so a header that declares a huge map costs
+  // only what the file holds.
+  std::vector<std::string> rows;
   for (int y = 0; y < height; ++y) {
     if (!std::getline(in, line))
       throw InputError(path, lineNo, "map has " + std::to_string(y) + " rows, header says " +
                                          std::to_string(height));
     ++lineNo;
     stripCarriageReturn(line);
-    if (static_cast<int>(line.size()) != width)
+    if (line.size() != static_cast<std::size_t>(width))
       throw InputError(path, lineNo, "row has " + std::to_string(line.size()) +
                                          " cells, header says width " + std::to_string(width));
+    rows.push_back(std::move(line));
+  }
+  if (static_cast<long long>(width) * height > std::numeric_limits<int>::max())
+    throw InputError(path, lineNo, "a map of " + std::to_string(width) + " x " + std::to_string(height) +
+                                       " cells is too large");
+  GridMap map(width, height);
+  for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
-      const char c = line[x];
+      const char c = rows[y][x];
       map.setBlocked(x, y, !(c == '.' || c == 'G' || c == 'S'));
     }
-  }
+  rows.clear();
   while (std::getline(in, line)) {
     ++lineNo;
     stripCarriageReturn(line);
