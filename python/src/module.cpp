@@ -1,0 +1,24 @@
+// The extension module mapf._mapf; python/mapf/__init__.py re-exports it as `mapf`.
+#include <mapf/geometry/register.hpp>
+#include <mapf/solvers/builtin_solvers.hpp>
+
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_mapf, m) {
+  m.doc() = "mapf's C++ library (the extension module behind the package mapf).";
+  m.attr("__version__") = MAPF_VERSION;
+  // Registries are filled once here, with the GIL held, so that solves in several threads
+  // (which run without the GIL) only ever read them.
+  mapf::registerBuiltinSolvers();
+  mapf::geometry::registerShapedAgents();
+
+  using namespace mapf::python;
+  bindErrors(m);
+  bindGraph(m);
+  bindProblem(m);
+  bindPlan(m);
+  bindIo(m);
+  bindSolve(m);
+  bindValidate(m);
+  bindRoadmaps(m);
+}
