@@ -63,7 +63,8 @@ if(MAPF_BUILD_TESTS)
                   RESULT_VARIABLE MAPF_PYTHON_TEST_MODULES ERROR_QUIET)
   if(NOT MAPF_PYTHON_TEST_MODULES EQUAL 0)
     message(FATAL_ERROR "the Python tests need numpy and pytest for ${Python3_EXECUTABLE} "
-                        "(Debian: python3-numpy python3-pytest), or -DMAPF_BUILD_TESTS=OFF")
+                        "(Debian: python3-numpy python3-pytest; pick another interpreter with "
+                        "-DPython3_EXECUTABLE=/usr/bin/python3), or -DMAPF_BUILD_TESTS=OFF")
   endif()
   # One ctest test per test file, run against the build tree's package. No bytecode or
   # pytest cache is written into the source tree.

@@ -94,10 +94,3 @@ __all__ = [
     "write_graphml",
     "write_plan",
 ]
-
-# The classes report themselves as mapf.X (not mapf._mapf.X) in reprs and help().
-for _name in __all__:
-    _obj = globals()[_name]
-    if isinstance(_obj, type):
-        _obj.__module__ = __name__
-del _name, _obj

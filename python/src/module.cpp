@@ -5,6 +5,7 @@
 #include "bindings.hpp"
 
 PYBIND11_MODULE(_mapf, m) {
+  using namespace mapf::python;
   m.doc() = "mapf's C++ library (the extension module behind the package mapf).";
   m.attr("__version__") = MAPF_VERSION;
   // Registries are filled once here, with the GIL held, so that solves in several threads
@@ -12,7 +13,10 @@ PYBIND11_MODULE(_mapf, m) {
   mapf::registerBuiltinSolvers();
   mapf::geometry::registerShapedAgents();
 
-  using namespace mapf::python;
+  // While binding, the module calls itself "mapf": the classes are then mapf.Problem, ...
+  // in reprs, help() and the generated signatures, as users import them.
+  const py::object name = m.attr("__name__");
+  m.attr("__name__") = "mapf";
   bindErrors(m);
   bindGraph(m);
   bindProblem(m);
@@ -21,4 +25,5 @@ PYBIND11_MODULE(_mapf, m) {
   bindSolve(m);
   bindValidate(m);
   bindRoadmaps(m);
+  m.attr("__name__") = name;
 }
