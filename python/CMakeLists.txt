@@ -28,6 +28,10 @@ set_target_properties(mapf_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${MAPF_PYTHON_PACKAGE_DIR})
 target_link_libraries(mapf_python PRIVATE mapf_core mapf_geometry mapf_roadmaps)
 target_compile_definitions(mapf_python PRIVATE MAPF_VERSION="${PROJECT_VERSION}")
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  # The static libraries' symbols stay inside the module (only PyInit__mapf is exported).
+  target_link_options(mapf_python PRIVATE "LINKER:--exclude-libs,ALL")
+endif()
 
 # The pure-Python part of the package, copied next to the module at build time.
 file(GLOB MAPF_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mapf/*.py)
