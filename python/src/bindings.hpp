@@ -35,7 +35,8 @@ void bindRoadmaps(py::module_& m);  // roadmaps.cpp: scenes, OMPL roadmaps, vali
 class AgentHandle {
  public:
   explicit AgentHandle(Agent agent) : own_(std::move(agent)) {}
-  AgentHandle(std::shared_ptr<Problem> owner, int index) : owner_(std::move(owner)), index_(index) {}
+  AgentHandle(std::shared_ptr<Problem> owner, int index)
+      : owner_(std::move(owner)), index_(index) {}
 
   Agent& get();
   const Agent& get() const;

@@ -47,7 +47,9 @@ Point toPoint(const py::handle& seq, const std::string& what) {
 py::array_t<double> floatMatrix(const py::handle& obj, const std::vector<int>& allowedCols,
                                 const std::string& what) {
   FloatArray a = asFloatArray(obj, what);
-  if (a.size() == 0) return py::array_t<double>(std::vector<py::ssize_t>{py::ssize_t(0), py::ssize_t(allowedCols.front())});
+  if (a.size() == 0)
+    return py::array_t<double>(
+        std::vector<py::ssize_t>{py::ssize_t(0), py::ssize_t(allowedCols.front())});
   bool fits = a.ndim() == 2;
   if (fits) {
     fits = false;

@@ -27,7 +27,8 @@ std::shared_ptr<Problem> shared(Problem p) { return std::make_shared<Problem>(st
 
 std::shared_ptr<Problem> loadGridProblemPy(const py::object& map, const py::object& scen,
                                            const std::optional<int>& agents, int neighborhood) {
-  if (!validNeighborhood(neighborhood)) throw std::invalid_argument("neighborhood must be 4, 8, 16 or 32");
+  if (!validNeighborhood(neighborhood))
+    throw std::invalid_argument("neighborhood must be 4, 8, 16 or 32");
   return shared(loadGridProblem(pathText(map), pathText(scen), agentCount(agents), neighborhood));
 }
 
@@ -35,14 +36,15 @@ std::shared_ptr<Problem> readInstancePy(const py::object& path, const std::optio
   Problem p = readInstance(pathText(path));
   if (agents) {
     if (*agents < 1 || *agents > p.numAgents())
-      throw std::invalid_argument("agents must be between 1 and the instance's " + std::to_string(p.numAgents()) +
-                                  " agents");
+      throw std::invalid_argument("agents must be between 1 and the instance's " +
+                                  std::to_string(p.numAgents()) + " agents");
     p.agents.resize(*agents);
   }
   return shared(std::move(p));
 }
 
-std::shared_ptr<Problem> loadCcbsProblemPy(const py::object& map, const py::object& task, const py::object& config,
+std::shared_ptr<Problem> loadCcbsProblemPy(const py::object& map, const py::object& task,
+                                           const py::object& config,
                                            const std::optional<int>& agents) {
   const CcbsConfig c = config.is_none() ? CcbsConfig{} : readCcbsConfig(pathText(config));
   return shared(loadCcbsProblem(pathText(map), pathText(task), agentCount(agents), c));
@@ -58,7 +60,8 @@ bool lacamFormat(const std::string& path, const std::optional<std::string>& form
 }
 
 void writePlanPy(const py::object& pathObj, const Problem& problem, const Plan& plan,
-                 const std::optional<std::string>& format, const std::string& solver, double runtime) {
+                 const std::optional<std::string>& format, const std::string& solver,
+                 double runtime) {
   const std::string path = pathText(pathObj);
   if (!lacamFormat(path, format)) return writeJsonPlan(path, problem, plan);
   const auto discrete = toDiscretePlan(plan);
@@ -76,8 +79,11 @@ EdgeWeights edgeWeights(const std::string& w) {
 }  // namespace
 
 void bindIo(py::module_& m) {
-  m.def("load_grid", [](const py::object& map, int neighborhood) {
-        if (!validNeighborhood(neighborhood)) throw std::invalid_argument("neighborhood must be 4, 8, 16 or 32");
+  m.def(
+      "load_grid",
+      [](const py::object& map, int neighborhood) {
+        if (!validNeighborhood(neighborhood))
+          throw std::invalid_argument("neighborhood must be 4, 8, 16 or 32");
         return std::const_pointer_cast<Grid>(loadGrid(pathText(map), neighborhood));
       },
       "map"_a, "neighborhood"_a = 4, R"doc(
@@ -99,11 +105,12 @@ shape, rules); `agents` keeps only the first ones. Raises mapf.InputError with t
 the line of the offending value.
 )doc");
 
-  m.def("load_roadmap_problem",
-        [](const py::object& graphml, const py::object& tasks, const std::optional<int>& agents) {
-          return shared(loadRoadmapProblem(pathText(graphml), pathText(tasks), agentCount(agents)));
-        },
-        "graphml"_a, "tasks"_a, "agents"_a = py::none(), R"doc(
+  m.def(
+      "load_roadmap_problem",
+      [](const py::object& graphml, const py::object& tasks, const std::optional<int>& agents) {
+        return shared(loadRoadmapProblem(pathText(graphml), pathText(tasks), agentCount(agents)));
+      },
+      "graphml"_a, "tasks"_a, "agents"_a = py::none(), R"doc(
 Point agents from a Continuous-CBS task file (start_id / goal_id) on a GraphML roadmap whose
 edges weigh their Euclidean length, as `mapf solve --roadmap G --tasks T`.
 )doc");
@@ -115,7 +122,9 @@ roadmap, its task.xml, and optionally its config.xml (connectedness gives the
 neighbourhood, agent_size the agents' radius; default radius sqrt(2)/4).
 )doc");
 
-  m.def("read_graphml", [](const py::object& path, const std::string& weights) {
+  m.def(
+      "read_graphml",
+      [](const py::object& path, const std::string& weights) {
         return std::make_shared<Graph>(readGraphMl(pathText(path), edgeWeights(weights)));
       },
       "path"_a, "weights"_a = "file", R"doc(
@@ -123,25 +132,33 @@ Reads a GraphML roadmap (OMPL's or Continuous-CBS's layout) into a mapf.Graph. w
 takes the file's edge weights, "length" the Euclidean lengths.
 )doc");
 
-  m.def("write_graphml", [](const py::object& path, const Graph& graph) { writeGraphMl(pathText(path), graph); },
-        "path"_a, "graph"_a, "Writes a graph as GraphML (readable by mapf, OMPL tools and Continuous-CBS).");
+  m.def(
+      "write_graphml",
+      [](const py::object& path, const Graph& graph) { writeGraphMl(pathText(path), graph); },
+      "path"_a, "graph"_a,
+      "Writes a graph as GraphML (readable by mapf, OMPL tools and Continuous-CBS).");
 
-  m.def("read_plan", [](const py::object& path, const Problem& problem) { return readPlan(pathText(path), problem); },
-        "path"_a, "problem"_a, R"doc(
+  m.def(
+      "read_plan",
+      [](const py::object& path, const Problem& problem) {
+        return readPlan(pathText(path), problem);
+      },
+      "path"_a, "problem"_a, R"doc(
 Reads a plan file for `problem`: mapf's JSON plan or the LaCAM / mapf-visualizer text format
 (recognised by content). Positions are resolved to the problem's vertices. Raises
 mapf.InputError for malformed files or positions that are not vertices.
 )doc");
 
-  m.def("write_plan", &writePlanPy, "path"_a, "problem"_a, "plan"_a, "format"_a = py::none(), "solver"_a = "",
-        "runtime_s"_a = 0.0, R"doc(
+  m.def("write_plan", &writePlanPy, "path"_a, "problem"_a, "plan"_a, "format"_a = py::none(),
+        "solver"_a = "", "runtime_s"_a = 0.0, R"doc(
 Writes a plan: mapf's JSON plan ("t", "x", "y" per waypoint on grids; "v" and the coordinates
 on roadmaps), or the LaCAM text format when format="lacam" or the path ends in ".txt"
 (discrete plans on grids; `solver` and `runtime_s` fill its header). Raises ValueError when
 the plan does not fit the problem.
 )doc");
 
-  m.def("plan_json", &jsonPlanText, "problem"_a, "plan"_a, "The plan as mapf's JSON plan text (what write_plan writes).");
+  m.def("plan_json", &jsonPlanText, "problem"_a, "plan"_a,
+        "The plan as mapf's JSON plan text (what write_plan writes).");
 }
 
 }  // namespace mapf::python

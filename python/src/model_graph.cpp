@@ -27,11 +27,13 @@ std::shared_ptr<Graph> makeGraph(const py::object& points, const py::object& edg
     w = numbers(weights, "weights");
     if (w.size() * 2 != ids.size())
       throw std::invalid_argument("weights must have one number per edge (" +
-                                  std::to_string(ids.size() / 2) + "), not " + std::to_string(w.size()));
+                                  std::to_string(ids.size() / 2) + "), not " +
+                                  std::to_string(w.size()));
   }
   for (size_t k = 0; k * 2 < ids.size(); ++k) {
     const long long u = ids[2 * k], v = ids[2 * k + 1];
-    const std::string what = "edge " + std::to_string(k) + " (" + std::to_string(u) + ", " + std::to_string(v) + ")";
+    const std::string what =
+        "edge " + std::to_string(k) + " (" + std::to_string(u) + ", " + std::to_string(v) + ")";
     if (u < 0 || v < 0 || u >= graph->numVertices() || v >= graph->numVertices())
       throw std::invalid_argument(what + ": vertex ids must be in 0.." +
                                   std::to_string(graph->numVertices() - 1));
@@ -45,7 +47,8 @@ std::shared_ptr<Graph> makeGraph(const py::object& points, const py::object& edg
 }
 
 py::array_t<double> vertexPositions(const Graph& g) {
-  py::array_t<double> out(std::vector<py::ssize_t>{py::ssize_t(g.numVertices()), py::ssize_t(g.dimension())});
+  py::array_t<double> out(
+      std::vector<py::ssize_t>{py::ssize_t(g.numVertices()), py::ssize_t(g.dimension())});
   auto o = out.mutable_unchecked<2>();
   for (VertexId v = 0; v < g.numVertices(); ++v) {
     const Point& p = g.position(v);
@@ -87,14 +90,15 @@ GridMap gridMapFrom(const py::object& cells) {
   if (py::isinstance<py::str>(cells))
     throw std::invalid_argument(
         "grid must be a 2D bool array or a list of row strings (mapf.load_grid reads .map files)");
-  if (py::isinstance<py::sequence>(cells) && !py::isinstance<py::array>(cells) && py::len(cells) > 0 &&
-      py::isinstance<py::str>(cells[py::int_(0)])) {
+  if (py::isinstance<py::sequence>(cells) && !py::isinstance<py::array>(cells) &&
+      py::len(cells) > 0 && py::isinstance<py::str>(cells[py::int_(0)])) {
     const auto rows = cells.cast<std::vector<std::string>>();
     GridMap map(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()));
     for (size_t y = 0; y < rows.size(); ++y) {
       if (rows[y].size() != rows[0].size())
-        throw std::invalid_argument("grid row " + std::to_string(y) + " has " + std::to_string(rows[y].size()) +
-                                    " cells, row 0 has " + std::to_string(rows[0].size()));
+        throw std::invalid_argument("grid row " + std::to_string(y) + " has " +
+                                    std::to_string(rows[y].size()) + " cells, row 0 has " +
+                                    std::to_string(rows[0].size()));
       for (size_t x = 0; x < rows[y].size(); ++x) {
         const char c = rows[y][x];
         map.setBlocked(int(x), int(y), !(c == '.' || c == 'G' || c == 'S'));
@@ -106,8 +110,9 @@ GridMap gridMapFrom(const py::object& cells) {
   using BoolArray = py::array_t<bool, py::array::c_style | py::array::forcecast>;
   const BoolArray a = BoolArray::ensure(cells);
   if (!a || a.ndim() != 2 || a.shape(0) == 0 || a.shape(1) == 0)
-    throw std::invalid_argument("grid must be a non-empty 2D bool array (True = blocked, indexed [y, x]) "
-                                "or a list of row strings");
+    throw std::invalid_argument(
+        "grid must be a non-empty 2D bool array (True = blocked, indexed [y, x]) "
+        "or a list of row strings");
   GridMap map(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)));
   const auto b = a.unchecked<2>();
   for (py::ssize_t y = 0; y < a.shape(0); ++y)
@@ -117,7 +122,8 @@ GridMap gridMapFrom(const py::object& cells) {
 
 py::array_t<bool> blockedArray(const Grid& grid) {
   const GridMap& map = grid.map();
-  py::array_t<bool> out(std::vector<py::ssize_t>{py::ssize_t(map.height()), py::ssize_t(map.width())});
+  py::array_t<bool> out(
+      std::vector<py::ssize_t>{py::ssize_t(map.height()), py::ssize_t(map.width())});
   auto o = out.mutable_unchecked<2>();
   for (int y = 0; y < map.height(); ++y)
     for (int x = 0; x < map.width(); ++x) o(y, x) = map.blocked(x, y);
@@ -127,7 +133,8 @@ py::array_t<bool> blockedArray(const Grid& grid) {
 }  // namespace
 
 std::shared_ptr<Grid> makeGrid(const py::object& cells, int neighborhood) {
-  if (!validNeighborhood(neighborhood)) throw std::invalid_argument("neighborhood must be 4, 8, 16 or 32");
+  if (!validNeighborhood(neighborhood))
+    throw std::invalid_argument("neighborhood must be 4, 8, 16 or 32");
   return std::make_shared<Grid>(gridMapFrom(cells), neighborhood);
 }
 
@@ -202,8 +209,9 @@ Raises ValueError for ids out of range, self-loops or bad shapes.
           },
           "u"_a, "v"_a, "The Euclidean distance between the coordinates of u and v.")
       .def("__repr__", [](const Graph& g) {
-        return "<mapf.Graph " + std::to_string(g.dimension()) + "D, " + std::to_string(g.numVertices()) +
-               " vertices, " + std::to_string(g.numEdges()) + " directed edges>";
+        return "<mapf.Graph " + std::to_string(g.dimension()) + "D, " +
+               std::to_string(g.numVertices()) + " vertices, " + std::to_string(g.numEdges()) +
+               " directed edges>";
       });
 
   py::class_<Grid, std::shared_ptr<Grid>>(m, "Grid", R"doc(
@@ -213,20 +221,24 @@ Cell (x, y) is column x, row y, as in MovingAI files; its centre is the point (x
 vertex per passable cell. A move is allowed only when the segment between the two cell
 centres meets no blocked cell (no corner cutting).
 )doc")
-      .def(py::init(&makeGrid),
-           "cells"_a, "neighborhood"_a = 4, R"doc(
+      .def(py::init(&makeGrid), "cells"_a, "neighborhood"_a = 4, R"doc(
 A grid from a 2D bool array indexed [y, x] (True = blocked) or a list of MovingAI rows
 ('.', 'G', 'S' passable, any other character blocked), e.g. ["....", ".@@.", "...."].
 )doc")
-      .def_property_readonly("width", [](const Grid& g) { return g.map().width(); }, "Columns.")
-      .def_property_readonly("height", [](const Grid& g) { return g.map().height(); }, "Rows.")
+      .def_property_readonly(
+          "width", [](const Grid& g) { return g.map().width(); }, "Columns.")
+      .def_property_readonly(
+          "height", [](const Grid& g) { return g.map().height(); }, "Rows.")
       .def_property_readonly("neighborhood", &Grid::neighborhood, "4, 8, 16 or 32.")
-      .def_property_readonly("name", [](const Grid& g) { return g.map().name(); },
-                             "The map's file name (empty when built in Python).")
-      .def_property_readonly("blocked", &blockedArray,
-                             "The cells as a (height, width) bool array indexed [y, x], True = blocked.")
-      .def_property_readonly("num_passable", [](const Grid& g) { return g.map().numPassable(); },
-                             "Number of passable cells (= vertices).")
+      .def_property_readonly(
+          "name", [](const Grid& g) { return g.map().name(); },
+          "The map's file name (empty when built in Python).")
+      .def_property_readonly(
+          "blocked", &blockedArray,
+          "The cells as a (height, width) bool array indexed [y, x], True = blocked.")
+      .def_property_readonly(
+          "num_passable", [](const Grid& g) { return g.map().numPassable(); },
+          "Number of passable cells (= vertices).")
       .def_property_readonly("graph", &gridGraph, "The grid's Graph.")
       .def(
           "vertex_at",
@@ -245,9 +257,9 @@ A grid from a 2D bool array indexed [y, x] (True = blocked) or a list of MovingA
           },
           "v"_a, "The cell (x, y) of vertex v.")
       .def("__repr__", [](const Grid& g) {
-        return "<mapf.Grid " + std::to_string(g.map().width()) + "x" + std::to_string(g.map().height()) +
-               ", " + std::to_string(g.neighborhood()) + "-neighbour" +
-               (g.map().name().empty() ? "" : ", " + g.map().name()) + ">";
+        return "<mapf.Grid " + std::to_string(g.map().width()) + "x" +
+               std::to_string(g.map().height()) + ", " + std::to_string(g.neighborhood()) +
+               "-neighbour" + (g.map().name().empty() ? "" : ", " + g.map().name()) + ">";
       });
 }
 

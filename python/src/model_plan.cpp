@@ -15,7 +15,8 @@ namespace {
 VertexId vertexFrom(const py::handle& h, const std::string& what) {
   if (!PyIndex_Check(h.ptr())) throw py::type_error(what + ": a vertex must be an integer id");
   const long long v = py::reinterpret_steal<py::int_>(PyNumber_Index(h.ptr())).cast<long long>();
-  if (v < -1 || v > 2000000000) throw std::invalid_argument(what + ": vertex " + std::to_string(v) + " is out of range");
+  if (v < -1 || v > 2000000000)
+    throw std::invalid_argument(what + ": vertex " + std::to_string(v) + " is out of range");
   return static_cast<VertexId>(v);
 }
 
@@ -50,7 +51,8 @@ Plan planFrom(const py::object& paths) {
   Plan plan;
   if (py::isinstance<py::str>(paths) || !py::isinstance<py::iterable>(paths))
     throw py::type_error("paths must be a list with one path per agent");
-  for (const py::handle p : paths) plan.paths.push_back(pathFrom(p, "path " + std::to_string(plan.paths.size())));
+  for (const py::handle p : paths)
+    plan.paths.push_back(pathFrom(p, "path " + std::to_string(plan.paths.size())));
   return plan;
 }
 
@@ -74,8 +76,9 @@ std::vector<py::array_t<double>> positions(const Plan& plan, const Problem& prob
     auto o = a.mutable_unchecked<2>();
     for (size_t k = 0; k < path.size(); ++k) {
       if (!g.valid(path[k].v))
-        throw std::invalid_argument("agent " + std::to_string(i) + ", waypoint " + std::to_string(k) + ": vertex " +
-                                    std::to_string(path[k].v) + " is not in the graph");
+        throw std::invalid_argument("agent " + std::to_string(i) + ", waypoint " +
+                                    std::to_string(k) + ": vertex " + std::to_string(path[k].v) +
+                                    " is not in the graph");
       const Point& p = g.position(path[k].v);
       o(k, 0) = path[k].t;
       o(k, 1) = p.x;
@@ -111,10 +114,12 @@ disappears, under at_target="disappear"). Discrete plans have t = 0, 1, 2, ...
 A plan from one path per agent; a path is a list of (t, v) pairs, or of vertex ids for a
 discrete path (vertex i at time step i): Plan.from_paths([[0, 1, 2], [(0, 5), (1.5, 4)]]).
 )doc")
-      .def_property("paths", &pathsOf, [](Plan& p, const py::object& paths) { p = planFrom(paths); }, R"doc(
+      .def_property(
+          "paths", &pathsOf, [](Plan& p, const py::object& paths) { p = planFrom(paths); }, R"doc(
 The paths as lists of (t, v) tuples (a copy: assign a new list of paths to change the plan).
 )doc")
-      .def_property_readonly("num_agents", [](const Plan& p) { return p.paths.size(); }, "Number of paths.")
+      .def_property_readonly(
+          "num_agents", [](const Plan& p) { return p.paths.size(); }, "Number of paths.")
       .def_property_readonly(
           "is_discrete", [](const Plan& p) { return toDiscretePlan(p).has_value(); },
           "Whether every path has its waypoints at t = 0, 1, 2, ... exactly.")
@@ -122,9 +127,11 @@ The paths as lists of (t, v) tuples (a copy: assign a new list of paths to chang
 Per agent, an (n, 1 + dimension) float array of its waypoints: columns t, x, y (and z in
 3D), the vertices' coordinates in `problem`'s graph (cells' x, y on grids).
 )doc")
-      .def("copy", [](const Plan& p) { return p; }, "A copy.")
+      .def(
+          "copy", [](const Plan& p) { return p; }, "A copy.")
       .def("__copy__", [](const Plan& p) { return p; })
-      .def("__deepcopy__", [](const Plan& p, const py::object&) { return p; }, "memo"_a)
+      .def(
+          "__deepcopy__", [](const Plan& p, const py::object&) { return p; }, "memo"_a)
       .def("__len__", [](const Plan& p) { return p.paths.size(); })
       .def("__eq__", &samePlan, py::is_operator())
       .def("__repr__", [](const Plan& p) {

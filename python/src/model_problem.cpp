@@ -21,7 +21,8 @@ ConflictSet forbidFrom(const py::handle& forbid) {
   std::string list;
   for (const py::handle item : forbid) {
     if (!py::isinstance<py::str>(item))
-      throw std::invalid_argument("forbid must be a list of conflict kind names or a comma-separated string");
+      throw std::invalid_argument(
+          "forbid must be a list of conflict kind names or a comma-separated string");
     list += item.cast<std::string>() + ",";
   }
   return ConflictSet::parse(list);
@@ -41,23 +42,26 @@ void setAtTarget(Rules& r, const std::string& s) {
 
 void setObjective(Rules& r, const std::string& s) {
   const auto v = parseObjective(s);
-  if (!v) throw std::invalid_argument("objective must be 'soc', 'makespan' or 'fuel', not '" + s + "'");
+  if (!v)
+    throw std::invalid_argument("objective must be 'soc', 'makespan' or 'fuel', not '" + s + "'");
   r.objective = *v;
 }
 
 std::string rulesRepr(const Rules& r) {
-  return "mapf.Rules(forbid='" + r.forbidden.toString() + "', at_target='" + atTargetName(r.atTarget) +
-         "', objective='" + objectiveName(r.objective) + "')";
+  return "mapf.Rules(forbid='" + r.forbidden.toString() + "', at_target='" +
+         atTargetName(r.atTarget) + "', objective='" + objectiveName(r.objective) + "')";
 }
 
 // --- Agent ----------------------------------------------------------------------------------
 
 void checkRadius(double r) {
-  if (!(r >= 0) || !std::isfinite(r)) throw std::invalid_argument("radius must be a finite number >= 0");
+  if (!(r >= 0) || !std::isfinite(r))
+    throw std::invalid_argument("radius must be a finite number >= 0");
 }
 
 void checkSpeed(double s) {
-  if (!(s > 0) || !std::isfinite(s)) throw std::invalid_argument("speed must be a finite number > 0");
+  if (!(s > 0) || !std::isfinite(s))
+    throw std::invalid_argument("speed must be a finite number > 0");
 }
 
 // Sets the shape as the tool's --shape does: the compact text, and the bounding radius.
@@ -99,7 +103,8 @@ void modify(AgentHandle& h, Change change) {
 }
 
 std::string agentRepr(const Agent& a) {
-  std::string s = "mapf.Agent(start=" + std::to_string(a.start) + ", goal=" + std::to_string(a.goal);
+  std::string s =
+      "mapf.Agent(start=" + std::to_string(a.start) + ", goal=" + std::to_string(a.goal);
   if (!a.shape.empty())
     s += ", shape='" + a.shape + "'";
   else if (a.radius > 0)
@@ -155,24 +160,28 @@ std::shared_ptr<Problem> problemOn(const py::object& graph, const py::object& ag
 std::vector<Agent> agentsAt(const std::vector<VertexId>& starts, const std::vector<VertexId>& goals,
                             double radius, double speed, const std::optional<std::string>& shape) {
   if (starts.size() != goals.size())
-    throw std::invalid_argument("starts and goals must have the same length (" + std::to_string(starts.size()) +
-                                " starts, " + std::to_string(goals.size()) + " goals)");
+    throw std::invalid_argument("starts and goals must have the same length (" +
+                                std::to_string(starts.size()) + " starts, " +
+                                std::to_string(goals.size()) + " goals)");
   std::vector<Agent> out;
-  for (size_t i = 0; i < starts.size(); ++i) out.push_back(makeAgent(starts[i], goals[i], radius, speed, shape));
+  for (size_t i = 0; i < starts.size(); ++i)
+    out.push_back(makeAgent(starts[i], goals[i], radius, speed, shape));
   return out;
 }
 
-std::vector<VertexId> cellVertices(const Grid& grid, const py::object& cells, const std::string& what) {
+// `what` names the argument ("starts"), `one` an entry of it ("start").
+std::vector<VertexId> cellVertices(const Grid& grid, const py::object& cells,
+                                   const std::string& what, const std::string& one) {
   const py::array_t<double> c = floatMatrix(cells, {2}, what);
   const std::vector<long long> xy = integers(c, what);
   std::vector<VertexId> out;
   for (size_t i = 0; i * 2 < xy.size(); ++i) {
     const long long x = xy[2 * i], y = xy[2 * i + 1];
     const std::string cell = "(" + std::to_string(x) + ", " + std::to_string(y) + ")";
-    const std::string agent = "agent " + std::to_string(i) + ": " + what.substr(0, what.size() - 1) + " " + cell;
+    const std::string agent = "agent " + std::to_string(i) + ": " + one + " " + cell;
     if (!grid.map().inside(int(x), int(y)))
-      throw std::invalid_argument(agent + " is outside the " + std::to_string(grid.map().width()) + "x" +
-                                  std::to_string(grid.map().height()) + " grid");
+      throw std::invalid_argument(agent + " is outside the " + std::to_string(grid.map().width()) +
+                                  "x" + std::to_string(grid.map().height()) + " grid");
     const VertexId v = grid.vertexAt(int(x), int(y));
     if (v == kNoVertex) throw std::invalid_argument(agent + " is a blocked cell");
     out.push_back(v);
@@ -186,32 +195,35 @@ std::vector<VertexId> vertexIds(const py::object& ids, const std::string& what) 
   return out;
 }
 
-std::shared_ptr<Problem> fromGrid(const py::object& cells, const py::object& starts, const py::object& goals,
-                                  std::optional<int> neighborhood, double radius,
-                                  const std::optional<std::string>& shape, double speed,
-                                  const std::optional<Rules>& rules) {
+std::shared_ptr<Problem> fromGrid(const py::object& cells, const py::object& starts,
+                                  const py::object& goals, std::optional<int> neighborhood,
+                                  double radius, const std::optional<std::string>& shape,
+                                  double speed, const std::optional<Rules>& rules) {
   std::shared_ptr<Grid> grid;
   if (py::isinstance<Grid>(cells)) {
     grid = cells.cast<std::shared_ptr<Grid>>();
     if (neighborhood && *neighborhood != grid->neighborhood())
       throw std::invalid_argument("the grid is " + std::to_string(grid->neighborhood()) +
-                                  "-neighbour; neighborhood=" + std::to_string(*neighborhood) + " does not apply");
+                                  "-neighbour; neighborhood=" + std::to_string(*neighborhood) +
+                                  " does not apply");
   } else {
     grid = makeGrid(cells, neighborhood.value_or(4));
   }
-  auto agents = agentsAt(cellVertices(*grid, starts, "starts"), cellVertices(*grid, goals, "goals"), radius,
-                         speed, shape);
+  auto agents = agentsAt(cellVertices(*grid, starts, "starts", "start"),
+                         cellVertices(*grid, goals, "goals", "goal"), radius, speed, shape);
   Problem p = makeGridProblem(grid, std::move(agents), rules.value_or(Rules{}));
   checkAgents(p);
   return std::make_shared<Problem>(std::move(p));
 }
 
-std::shared_ptr<Problem> fromRoadmap(const py::object& points, const py::object& edges, const py::object& starts,
-                                     const py::object& goals, const py::object& weights, bool directed,
-                                     double radius, const std::optional<std::string>& shape, double speed,
+std::shared_ptr<Problem> fromRoadmap(const py::object& points, const py::object& edges,
+                                     const py::object& starts, const py::object& goals,
+                                     const py::object& weights, bool directed, double radius,
+                                     const std::optional<std::string>& shape, double speed,
                                      const std::optional<Rules>& rules) {
   const auto graph = makeGraph(points, edges, weights, directed);
-  auto agents = agentsAt(vertexIds(starts, "starts"), vertexIds(goals, "goals"), radius, speed, shape);
+  auto agents =
+      agentsAt(vertexIds(starts, "starts"), vertexIds(goals, "goals"), radius, speed, shape);
   Problem p = makeGraphProblem(graph, std::move(agents), rules.value_or(Rules{}));
   checkAgents(p);
   return std::make_shared<Problem>(std::move(p));
@@ -220,11 +232,12 @@ std::shared_ptr<Problem> fromRoadmap(const py::object& points, const py::object&
 std::string problemRepr(const Problem& p) {
   std::string s = "<mapf.Problem " + std::to_string(p.numAgents()) + " agents on ";
   if (p.onGrid())
-    s += "a " + std::to_string(p.grid->map().width()) + "x" + std::to_string(p.grid->map().height()) + " " +
-         std::to_string(p.grid->neighborhood()) + "-neighbour grid";
+    s += "a " + std::to_string(p.grid->map().width()) + "x" +
+         std::to_string(p.grid->map().height()) + " " + std::to_string(p.grid->neighborhood()) +
+         "-neighbour grid";
   else
-    s += "a " + std::to_string(p.g().dimension()) + "D roadmap of " + std::to_string(p.g().numVertices()) +
-         " vertices";
+    s += "a " + std::to_string(p.g().dimension()) + "D roadmap of " +
+         std::to_string(p.g().numVertices()) + " vertices";
   if (!p.mapName.empty()) s += " (" + p.mapName + ")";
   return s + ">";
 }
@@ -234,7 +247,8 @@ std::string problemRepr(const Problem& p) {
 Agent& AgentHandle::get() {
   if (!owner_) return own_;
   if (index_ >= owner_->numAgents())
-    throw py::index_error("agent " + std::to_string(index_) + " is no longer in the problem (it has " +
+    throw py::index_error("agent " + std::to_string(index_) +
+                          " is no longer in the problem (it has " +
                           std::to_string(owner_->numAgents()) + " agents)");
   return owner_->agents[index_];
 }
@@ -245,7 +259,8 @@ void checkAgent(const Problem& problem, const Agent& a, const std::string& what)
   const Graph& g = problem.g();
   for (const auto& [v, name] : {std::pair{a.start, "start"}, std::pair{a.goal, "goal"}})
     if (!g.valid(v))
-      throw std::invalid_argument(what + ": " + name + " " + std::to_string(v) + " is not a vertex of the graph (0.." +
+      throw std::invalid_argument(what + ": " + name + " " + std::to_string(v) +
+                                  " is not a vertex of the graph (0.." +
                                   std::to_string(g.numVertices() - 1) + ")");
   checkRadius(a.radius);
   checkSpeed(a.speed);
@@ -278,7 +293,8 @@ objective
     "soc" (sum of costs, default), "makespan" or "fuel" (non-wait moves; distance on
     weighted graphs).
 )doc")
-      .def(py::init([](const py::object& forbid, const std::string& atTarget, const std::string& objective) {
+      .def(py::init([](const py::object& forbid, const std::string& atTarget,
+                       const std::string& objective) {
              Rules r;
              if (!forbid.is_none()) r.forbidden = forbidFrom(forbid);
              setAtTarget(r, atTarget);
@@ -286,18 +302,21 @@ objective
              return r;
            }),
            "forbid"_a = py::none(), "at_target"_a = "stay", "objective"_a = "soc",
-           "Rules; forbid=None keeps the default (vertex, edge, swapping); forbid=[] forbids nothing.")
+           "Rules; forbid=None keeps the default (vertex, edge, swapping); forbid=[] forbids "
+           "nothing.")
       .def_property(
-          "forbid", &forbidNames, [](Rules& r, const py::object& f) { r.forbidden = forbidFrom(f); },
+          "forbid", &forbidNames,
+          [](Rules& r, const py::object& f) { r.forbidden = forbidFrom(f); },
           "The forbidden conflict kinds (list of names; set from a list or \"vertex,swapping\").")
       .def_property(
-          "at_target", [](const Rules& r) { return std::string(atTargetName(r.atTarget)); }, &setAtTarget,
-          "\"stay\" or \"disappear\".")
+          "at_target", [](const Rules& r) { return std::string(atTargetName(r.atTarget)); },
+          &setAtTarget, "\"stay\" or \"disappear\".")
       .def_property(
-          "objective", [](const Rules& r) { return std::string(objectiveName(r.objective)); }, &setObjective,
-          "\"soc\", \"makespan\" or \"fuel\".")
+          "objective", [](const Rules& r) { return std::string(objectiveName(r.objective)); },
+          &setObjective, "\"soc\", \"makespan\" or \"fuel\".")
       .def(
-          "forbids", [](const Rules& r, const std::string& kind) {
+          "forbids",
+          [](const Rules& r, const std::string& kind) {
             const auto k = parseConflictKind(kind);
             if (!k)
               throw std::invalid_argument("unknown conflict kind '" + kind +
@@ -305,12 +324,18 @@ objective
             return r.forbidden.forbids(*k);
           },
           "kind"_a, "Whether the conflict kind (a name) is forbidden.")
-      .def("copy", [](const Rules& r) { return r; }, "A copy.")
+      .def(
+          "copy", [](const Rules& r) { return r; }, "A copy.")
       .def("__copy__", [](const Rules& r) { return r; })
-      .def("__deepcopy__", [](const Rules& r, const py::object&) { return r; }, "memo"_a)
-      .def("__eq__", [](const Rules& a, const Rules& b) {
-        return a.forbidden == b.forbidden && a.atTarget == b.atTarget && a.objective == b.objective;
-      }, py::is_operator())
+      .def(
+          "__deepcopy__", [](const Rules& r, const py::object&) { return r; }, "memo"_a)
+      .def(
+          "__eq__",
+          [](const Rules& a, const Rules& b) {
+            return a.forbidden == b.forbidden && a.atTarget == b.atTarget &&
+                   a.objective == b.objective;
+          },
+          py::is_operator())
       .def("__repr__", &rulesRepr);
 
   py::class_<AgentHandle>(m, "Agent", R"doc(
@@ -353,7 +378,8 @@ checked against its graph). agent.copy() gives a detached value.
               a.shape.clear();
             });
           },
-          "The radius (the bounding radius when the agent has a shape); setting it clears the shape.")
+          "The radius (the bounding radius when the agent has a shape); setting it clears the "
+          "shape.")
       .def_property(
           "speed", [](const AgentHandle& h) { return h.get().speed; },
           [](AgentHandle& h, double s) {
@@ -372,14 +398,20 @@ checked against its graph). agent.copy() gives a detached value.
           },
           "The shape in compact form (e.g. \"box:0.6x0.6\"), or None for a disc or a point.")
       .def_property_readonly(
-          "is_large", [](const AgentHandle& h) { return h.get().radius > 0 || !h.get().shape.empty(); },
+          "is_large",
+          [](const AgentHandle& h) { return h.get().radius > 0 || !h.get().shape.empty(); },
           "Whether the agent has a body (a radius > 0 or a shape).")
-      .def("copy", [](const AgentHandle& h) { return AgentHandle(h.get()); },
-           "A detached copy (changing it changes no problem).")
+      .def(
+          "copy", [](const AgentHandle& h) { return AgentHandle(h.get()); },
+          "A detached copy (changing it changes no problem).")
       .def("__copy__", [](const AgentHandle& h) { return AgentHandle(h.get()); })
-      .def("__deepcopy__", [](const AgentHandle& h, const py::object&) { return AgentHandle(h.get()); }, "memo"_a)
-      .def("__eq__", [](const AgentHandle& a, const AgentHandle& b) { return sameAgent(a.get(), b.get()); },
-           py::is_operator())
+      .def(
+          "__deepcopy__",
+          [](const AgentHandle& h, const py::object&) { return AgentHandle(h.get()); }, "memo"_a)
+      .def(
+          "__eq__",
+          [](const AgentHandle& a, const AgentHandle& b) { return sameAgent(a.get(), b.get()); },
+          py::is_operator())
       .def("__repr__", [](const AgentHandle& h) { return agentRepr(h.get()); });
 
   py::class_<Problem, std::shared_ptr<Problem>>(m, "Problem", R"doc(
@@ -394,8 +426,9 @@ Problems share their graph, so copy() is cheap.
 A problem on a mapf.Grid or a mapf.Graph with a list of mapf.Agent (vertex ids) and Rules
 (None: the defaults). Raises ValueError when an agent does not fit the graph.
 )doc")
-      .def_static("from_grid", &fromGrid, "grid"_a, "starts"_a, "goals"_a, "neighborhood"_a = py::none(),
-                  "radius"_a = 0.0, "shape"_a = py::none(), "speed"_a = 1.0, "rules"_a = py::none(), R"doc(
+      .def_static("from_grid", &fromGrid, "grid"_a, "starts"_a, "goals"_a,
+                  "neighborhood"_a = py::none(), "radius"_a = 0.0, "shape"_a = py::none(),
+                  "speed"_a = 1.0, "rules"_a = py::none(), R"doc(
 A grid problem from arrays.
 
 grid: a 2D bool array indexed [y, x] (True = blocked), a list of MovingAI rows
@@ -407,8 +440,8 @@ rules: mapf.Rules, or None for the defaults.
 Raises ValueError for a start or goal outside the grid or on a blocked cell.
 )doc")
       .def_static("from_roadmap", &fromRoadmap, "points"_a, "edges"_a, "starts"_a, "goals"_a,
-                  "weights"_a = py::none(), "directed"_a = false, "radius"_a = 0.0, "shape"_a = py::none(),
-                  "speed"_a = 1.0, "rules"_a = py::none(), R"doc(
+                  "weights"_a = py::none(), "directed"_a = false, "radius"_a = 0.0,
+                  "shape"_a = py::none(), "speed"_a = 1.0, "rules"_a = py::none(), R"doc(
 A roadmap problem from arrays.
 
 points: (V, 2) or (V, 3) vertex coordinates; edges: (E, 2) vertex ids, each edge added both
@@ -420,25 +453,32 @@ The agents, a list of mapf.Agent that belong to this problem (changing one chang
 problem). Assign a list of agents to replace them, e.g. problem.agents = problem.agents[:3].
 )doc")
       .def_property_readonly("num_agents", &Problem::numAgents, "Number of agents.")
-      .def_readwrite("rules", &Problem::rules,
-                     "The problem's Rules (changing them changes the problem; assign a Rules to replace).")
+      .def_readwrite(
+          "rules", &Problem::rules,
+          "The problem's Rules (changing them changes the problem; assign a Rules to replace).")
       .def_property_readonly("on_grid", &Problem::onGrid, "Whether the graph is a grid's.")
-      .def_property_readonly("dimension", [](const Problem& p) { return p.g().dimension(); }, "2 or 3.")
       .def_property_readonly(
-          "graph", [](const Problem& p) { return std::const_pointer_cast<Graph>(p.graph); }, "The mapf.Graph.")
+          "dimension", [](const Problem& p) { return p.g().dimension(); }, "2 or 3.")
+      .def_property_readonly(
+          "graph", [](const Problem& p) { return std::const_pointer_cast<Graph>(p.graph); },
+          "The mapf.Graph.")
       .def_property_readonly(
           "grid", [](const Problem& p) { return std::const_pointer_cast<Grid>(p.grid); },
           "The mapf.Grid on grid problems, None on roadmaps.")
       .def_property_readonly(
           "vertices", [](const Problem& p) { return vertexPositions(p.g()); },
           "The vertices' coordinates, a (V, dimension) float array (cells' (x, y) on grids).")
-      .def_readwrite("map_name", &Problem::mapName, "The map's file name (for tables and messages).")
+      .def_readwrite("map_name", &Problem::mapName,
+                     "The map's file name (for tables and messages).")
       .def_readwrite("scen_name", &Problem::scenName, "The scenario's or instance's name.")
-      .def("copy", [](const Problem& p) { return std::make_shared<Problem>(p); },
-           "A copy with its own agents and rules (sharing the immutable graph).")
+      .def(
+          "copy", [](const Problem& p) { return std::make_shared<Problem>(p); },
+          "A copy with its own agents and rules (sharing the immutable graph).")
       .def("__copy__", [](const Problem& p) { return std::make_shared<Problem>(p); })
-      .def("__deepcopy__", [](const Problem& p, const py::object&) { return std::make_shared<Problem>(p); },
-           "memo"_a)
+      .def(
+          "__deepcopy__",
+          [](const Problem& p, const py::object&) { return std::make_shared<Problem>(p); },
+          "memo"_a)
       .def("__repr__", &problemRepr);
 }
 

@@ -41,11 +41,13 @@ py::tuple pointTuple(const Point& p, int dim) {
 }
 
 // The options as `mapf roadmap build` checks them.
-roadmaps::RoadmapOptions roadmapOptions(const std::string& planner, int vertices, const std::optional<double>& time,
-                                        int seed, int neighbors, double maxSeconds) {
+roadmaps::RoadmapOptions roadmapOptions(const std::string& planner, int vertices,
+                                        const std::optional<double>& time, int seed, int neighbors,
+                                        double maxSeconds) {
   roadmaps::RoadmapOptions o = roadmaps::defaultRoadmapOptions();
   if (!roadmaps::parseRoadmapPlanner(planner, o.planner))
-    throw std::invalid_argument("planner must be 'prm', 'prmstar', 'lazyprm' or 'spars2', not '" + planner + "'");
+    throw std::invalid_argument("planner must be 'prm', 'prmstar', 'lazyprm' or 'spars2', not '" +
+                                planner + "'");
   if (vertices < 1) throw std::invalid_argument("vertices must be at least 1");
   o.vertices = vertices;
   if (time) {
@@ -61,9 +63,11 @@ roadmaps::RoadmapOptions roadmapOptions(const std::string& planner, int vertices
   return o;
 }
 
-Roadmap buildRoadmapPy(const Scene& scene, const std::string& planner, int vertices, const std::optional<double>& time,
-                       int seed, int neighbors, double maxSeconds) {
-  const roadmaps::RoadmapOptions options = roadmapOptions(planner, vertices, time, seed, neighbors, maxSeconds);
+Roadmap buildRoadmapPy(const Scene& scene, const std::string& planner, int vertices,
+                       const std::optional<double>& time, int seed, int neighbors,
+                       double maxSeconds) {
+  const roadmaps::RoadmapOptions options =
+      roadmapOptions(planner, vertices, time, seed, neighbors, maxSeconds);
   roadmaps::RoadmapBuild b;
   {
     // OMPL's seed is process-wide: builds run one at a time (the lock is taken without the
@@ -89,7 +93,8 @@ Roadmap buildRoadmapPy(const Scene& scene, const std::string& planner, int verti
 
 // scene_problem's roadmap: a Roadmap, a Graph, or a GraphML file (Euclidean edge lengths, as
 // `mapf solve --scene S --roadmap G`).
-std::shared_ptr<Problem> sceneProblem(const Scene& scene, const py::object& roadmap, const std::optional<int>& agents) {
+std::shared_ptr<Problem> sceneProblem(const Scene& scene, const py::object& roadmap,
+                                      const std::optional<int>& agents) {
   std::shared_ptr<const Graph> graph;
   std::string mapName = fileBaseName(scene.file);
   if (py::isinstance<Roadmap>(roadmap)) {
@@ -104,8 +109,8 @@ std::shared_ptr<Problem> sceneProblem(const Scene& scene, const py::object& road
   Problem p = roadmaps::makeSceneProblem(scene, graph);
   if (agents) {
     if (*agents < 1 || *agents > p.numAgents())
-      throw std::invalid_argument("agents must be between 1 and the scene's " + std::to_string(p.numAgents()) +
-                                  " agents");
+      throw std::invalid_argument("agents must be between 1 and the scene's " +
+                                  std::to_string(p.numAgents()) + " agents");
     p.agents.resize(*agents);
   }
   p.mapName = mapName;
@@ -113,7 +118,8 @@ std::shared_ptr<Problem> sceneProblem(const Scene& scene, const py::object& road
   return std::make_shared<Problem>(std::move(p));
 }
 
-ValidationReport validateInScene(const Scene& scene, const Problem& problem, const Plan& plan, bool continuous) {
+ValidationReport validateInScene(const Scene& scene, const Problem& problem, const Plan& plan,
+                                 bool continuous) {
   ValidationReport report = validateReleased(problem, plan, continuous);
   const Problem p = problem;
   const Plan copy = plan;
@@ -128,25 +134,36 @@ ValidationReport validateInScene(const Scene& scene, const Problem& problem, con
 }  // namespace
 
 void bindRoadmaps(py::module_& m) {
-  py::class_<roadmaps::SceneAgent>(m, "SceneAgent", "An agent of a scene: start, goal, shape, speed.")
-      .def_property_readonly("start", [](const roadmaps::SceneAgent& a) { return pointTuple(a.start, 3); },
-                             "The start point (x, y, z; z = 0 in 2D).")
-      .def_property_readonly("goal", [](const roadmaps::SceneAgent& a) { return pointTuple(a.goal, 3); },
-                             "The goal point (x, y, z; z = 0 in 2D).")
-      .def_property_readonly("shape", [](const roadmaps::SceneAgent& a) { return a.shape.describe(); },
-                             "The shape in compact form (e.g. \"disc:0.3\").")
+  py::class_<roadmaps::SceneAgent>(m, "SceneAgent",
+                                   "An agent of a scene: start, goal, shape, speed.")
+      .def_property_readonly(
+          "start", [](const roadmaps::SceneAgent& a) { return pointTuple(a.start, 3); },
+          "The start point (x, y, z; z = 0 in 2D).")
+      .def_property_readonly(
+          "goal", [](const roadmaps::SceneAgent& a) { return pointTuple(a.goal, 3); },
+          "The goal point (x, y, z; z = 0 in 2D).")
+      .def_property_readonly(
+          "shape", [](const roadmaps::SceneAgent& a) { return a.shape.describe(); },
+          "The shape in compact form (e.g. \"disc:0.3\").")
       .def_readonly("speed", &roadmaps::SceneAgent::speed, "Distance per unit time.")
       .def_readonly("line", &roadmaps::SceneAgent::line, "Its line in the scene file.")
-      .def("__repr__", [](const roadmaps::SceneAgent& a) { return "<mapf.SceneAgent " + a.shape.describe() + ">"; });
+      .def("__repr__", [](const roadmaps::SceneAgent& a) {
+        return "<mapf.SceneAgent " + a.shape.describe() + ">";
+      });
 
   py::class_<roadmaps::SceneObstacle>(m, "SceneObstacle", "A static convex obstacle of a scene.")
-      .def_readonly("type", &roadmaps::SceneObstacle::type, "\"box\", \"circle\", \"polygon\", \"sphere\" or \"mesh\".")
-      .def_property_readonly("at", [](const roadmaps::SceneObstacle& o) { return pointTuple(o.at, 3); },
-                             "Its reference point (box/circle/sphere centre, polygon centroid).")
-      .def_property_readonly("shape", [](const roadmaps::SceneObstacle& o) { return o.shape.describe(); },
-                             "Its shape relative to `at`, in compact form.")
+      .def_readonly("type", &roadmaps::SceneObstacle::type,
+                    "\"box\", \"circle\", \"polygon\", \"sphere\" or \"mesh\".")
+      .def_property_readonly(
+          "at", [](const roadmaps::SceneObstacle& o) { return pointTuple(o.at, 3); },
+          "Its reference point (box/circle/sphere centre, polygon centroid).")
+      .def_property_readonly(
+          "shape", [](const roadmaps::SceneObstacle& o) { return o.shape.describe(); },
+          "Its shape relative to `at`, in compact form.")
       .def_readonly("line", &roadmaps::SceneObstacle::line, "Its line in the scene file.")
-      .def("__repr__", [](const roadmaps::SceneObstacle& o) { return "<mapf.SceneObstacle " + o.shape.describe() + ">"; });
+      .def("__repr__", [](const roadmaps::SceneObstacle& o) {
+        return "<mapf.SceneObstacle " + o.shape.describe() + ">";
+      });
 
   py::class_<Scene>(m, "Scene", R"doc(
 A geometric scene (docs/roadmaps.md): a bounded workspace in 2D or 3D, static convex
@@ -159,21 +176,26 @@ mapf.read_scene; build a roadmap for it with mapf.build_roadmap.
           "bounds",
           [](const Scene& s) {
             std::vector<std::pair<double, double>> out;
-            for (int axis = 0; axis < s.dimension; ++axis) out.emplace_back(s.bounds[axis][0], s.bounds[axis][1]);
+            for (int axis = 0; axis < s.dimension; ++axis)
+              out.emplace_back(s.bounds[axis][0], s.bounds[axis][1]);
             return out;
           },
           "[(xmin, xmax), (ymin, ymax)] (and (zmin, zmax) in 3D).")
       .def_readonly("obstacles", &Scene::obstacles, "The obstacles, a list of mapf.SceneObstacle.")
       .def_readonly("agents", &Scene::agents, "The agents, a list of mapf.SceneAgent.")
       .def_property_readonly("num_agents", &Scene::numAgents, "Number of agents.")
-      .def_property_readonly("max_bounding_radius", &Scene::maxBoundingRadius,
-                             "The largest bounding radius of the agents' shapes (the roadmap's disc).")
+      .def_property_readonly(
+          "max_bounding_radius", &Scene::maxBoundingRadius,
+          "The largest bounding radius of the agents' shapes (the roadmap's disc).")
       .def("__repr__", [](const Scene& s) {
-        return "<mapf.Scene " + std::to_string(s.dimension) + "D, " + std::to_string(s.obstacles.size()) +
-               " obstacles, " + std::to_string(s.numAgents()) + " agents: " + s.file + ">";
+        return "<mapf.Scene " + std::to_string(s.dimension) + "D, " +
+               std::to_string(s.obstacles.size()) + " obstacles, " + std::to_string(s.numAgents()) +
+               " agents: " + s.file + ">";
       });
 
-  m.def("read_scene", [](const py::object& path) { return roadmaps::readScene(pathText(path)); }, "path"_a, R"doc(
+  m.def(
+      "read_scene", [](const py::object& path) { return roadmaps::readScene(pathText(path)); },
+      "path"_a, R"doc(
 Reads a scene file (YAML, or JSON with the same keys). Raises mapf.InputError with the file
 and line of every malformed or inconsistent entry.
 )doc");
@@ -182,27 +204,34 @@ and line of every malformed or inconsistent entry.
 A probabilistic roadmap built by mapf.build_roadmap: the graph, valid for a disc (sphere in
 3D) of `radius`, the largest bounding radius of the scene's agents, and the build's facts.
 )doc")
-      .def_readonly("graph", &Roadmap::graph, "The roadmap, a mapf.Graph (edge weight = Euclidean length).")
+      .def_readonly("graph", &Roadmap::graph,
+                    "The roadmap, a mapf.Graph (edge weight = Euclidean length).")
       .def_readonly("starts", &Roadmap::starts, "Per agent, its start vertex.")
       .def_readonly("goals", &Roadmap::goals, "Per agent, its goal vertex.")
-      .def_readonly("unreachable", &Roadmap::unreachable,
-                    "Agents whose goal is not reachable from their start on the roadmap (try more vertices).")
+      .def_readonly(
+          "unreachable", &Roadmap::unreachable,
+          "Agents whose goal is not reachable from their start on the roadmap (try more vertices).")
       .def_readonly("planner", &Roadmap::planner, "The OMPL planner that built it.")
-      .def_readonly("planner_vertices", &Roadmap::plannerVertices, "Vertices the planner made (before terminals).")
-      .def_readonly("dropped_edges", &Roadmap::droppedEdges, "LazyPRM edges found invalid and dropped.")
+      .def_readonly("planner_vertices", &Roadmap::plannerVertices,
+                    "Vertices the planner made (before terminals).")
+      .def_readonly("dropped_edges", &Roadmap::droppedEdges,
+                    "LazyPRM edges found invalid and dropped.")
       .def_readonly("seconds", &Roadmap::seconds, "Construction time, terminals included.")
       .def_readonly("stopped_by_time", &Roadmap::stoppedByTime,
                     "Whether max_seconds stopped a build before the vertex count was reached.")
-      .def_readonly("radius", &Roadmap::radius, "The disc (sphere) radius the roadmap is valid for.")
-      .def("write_graphml", [](const Roadmap& r, const py::object& path) { writeGraphMl(pathText(path), *r.graph); },
-           "path"_a, "Writes the roadmap as GraphML (as `mapf roadmap build -o`).")
+      .def_readonly("radius", &Roadmap::radius,
+                    "The disc (sphere) radius the roadmap is valid for.")
+      .def(
+          "write_graphml",
+          [](const Roadmap& r, const py::object& path) { writeGraphMl(pathText(path), *r.graph); },
+          "path"_a, "Writes the roadmap as GraphML (as `mapf roadmap build -o`).")
       .def("__repr__", [](const Roadmap& r) {
-        return "<mapf.Roadmap " + r.planner + ": " + std::to_string(r.graph->numVertices()) + " vertices, " +
-               std::to_string(r.graph->numEdges() / 2) + " edges>";
+        return "<mapf.Roadmap " + r.planner + ": " + std::to_string(r.graph->numVertices()) +
+               " vertices, " + std::to_string(r.graph->numEdges() / 2) + " edges>";
       });
 
-  m.def("build_roadmap", &buildRoadmapPy, "scene"_a, "planner"_a = "prm", "vertices"_a = 200, "time"_a = py::none(),
-        "seed"_a = 1, "neighbors"_a = 10, "max_seconds"_a = 60.0, R"doc(
+  m.def("build_roadmap", &buildRoadmapPy, "scene"_a, "planner"_a = "prm", "vertices"_a = 200,
+        "time"_a = py::none(), "seed"_a = 1, "neighbors"_a = 10, "max_seconds"_a = 60.0, R"doc(
 Builds one probabilistic roadmap (OMPL) for the scene, as `mapf roadmap build`:
 
 planner: "prm" (default), "prmstar", "lazyprm" or "spars2".
@@ -226,7 +255,8 @@ the scene's. `agents` keeps only the first ones. Raises mapf.InputError when the
 no vertex at a start or goal (build it from this scene).
 )doc");
 
-  m.def("validate_in_scene", &validateInScene, "scene"_a, "problem"_a, "plan"_a, "continuous"_a = false, R"doc(
+  m.def("validate_in_scene", &validateInScene, "scene"_a, "problem"_a, "plan"_a,
+        "continuous"_a = false, R"doc(
 mapf.validate, plus the check of every agent's own shape against the scene's obstacles and
 bounds along its whole path (exact, continuous), as `mapf validate --scene`. Obstacle
 contacts are added to the report's errors, e.g. "agent 2: touches obstacle 3 (box) at t in

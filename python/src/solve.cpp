@@ -22,15 +22,16 @@ struct Result {
   int agents = 0;
 
   bool solved() const { return r.status == SolveStatus::Solved; }
-  std::optional<double> cost(double c) const { return solved() ? std::optional<double>(c) : std::nullopt; }
+  std::optional<double> cost(double c) const {
+    return solved() ? std::optional<double>(c) : std::nullopt;
+  }
 };
 
 // Python values as the tool's --param text: bools are on/off, numbers as Python prints them.
 std::string paramText(const std::string& key, const py::handle& v) {
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "on" : "off";
   if (py::isinstance<py::str>(v)) return v.cast<std::string>();
-  if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v) || PyIndex_Check(v.ptr()) ||
-      PyFloat_Check(v.ptr()))
+  if (PyIndex_Check(v.ptr()) || PyFloat_Check(v.ptr()))  // ints, numpy ints, floats
     return py::str(v).cast<std::string>();
   const std::string type = py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>();
   throw py::type_error("parameter '" + key + "' must be a str, int, float or bool, not " + type);
@@ -47,10 +48,11 @@ SolverParams paramsFrom(const std::optional<py::dict>& params) {
   return out;
 }
 
-Result solvePy(const Problem& problem, const std::string& solver, const std::optional<double>& timeLimit,
-               const std::optional<py::dict>& params) {
+Result solvePy(const Problem& problem, const std::string& solver,
+               const std::optional<double>& timeLimit, const std::optional<py::dict>& params) {
   const double seconds = timeLimit.value_or(std::numeric_limits<double>::infinity());
-  if (!(seconds > 0)) throw std::invalid_argument("time_limit must be > 0 seconds (or None for no limit)");
+  if (!(seconds > 0))
+    throw std::invalid_argument("time_limit must be > 0 seconds (or None for no limit)");
   // Everything the solver reads is copied first: no Python object is touched without the GIL,
   // and another thread may change `problem` meanwhile.
   const Problem copy = problem;
@@ -97,19 +99,26 @@ std::string resultRepr(const Result& res) {
 }  // namespace
 
 void bindSolve(py::module_& m) {
-  py::class_<ParamSpec>(m, "SolverParam", "A parameter a solver declares (set it in mapf.solve's params).")
+  py::class_<ParamSpec>(m, "SolverParam",
+                        "A parameter a solver declares (set it in mapf.solve's params).")
       .def_readonly("name", &ParamSpec::name, "The parameter's name.")
-      .def_readonly("default", &ParamSpec::defaultValue, "Its default value, as text (\"on\", \"2\", ...).")
+      .def_readonly("default", &ParamSpec::defaultValue,
+                    "Its default value, as text (\"on\", \"2\", ...).")
       .def_readonly("description", &ParamSpec::description, "What it does, in one line.")
-      .def("__repr__", [](const ParamSpec& p) { return "<mapf.SolverParam " + p.name + "=" + p.defaultValue + ">"; });
+      .def("__repr__", [](const ParamSpec& p) {
+        return "<mapf.SolverParam " + p.name + "=" + p.defaultValue + ">";
+      });
 
-  py::class_<SolverInfo>(m, "SolverInfo", "A registered solver: its name, what it is, its parameters.")
+  py::class_<SolverInfo>(m, "SolverInfo",
+                         "A registered solver: its name, what it is, its parameters.")
       .def_readonly("name", &SolverInfo::name, "The name to pass to mapf.solve.")
       .def_readonly("description", &SolverInfo::description, "What the solver is, in one line.")
-      .def_readonly("optimal", &SolverInfo::optimal, "Whether its plans are optimal for the problem's objective.")
+      .def_readonly("optimal", &SolverInfo::optimal,
+                    "Whether its plans are optimal for the problem's objective.")
       .def_readonly("params", &SolverInfo::params, "Its parameters, a list of mapf.SolverParam.")
       .def("__repr__", [](const SolverInfo& s) {
-        return "<mapf.SolverInfo " + s.name + (s.optimal ? " (optimal)" : "") + ": " + s.description + ">";
+        return "<mapf.SolverInfo " + s.name + (s.optimal ? " (optimal)" : "") + ": " +
+               s.description + ">";
       });
 
   m.def("solvers", &mapf::solvers, "Every registered solver, a list of mapf.SolverInfo.");
@@ -122,41 +131,54 @@ low_level_expanded, low_level_searches, message (why, when not solved; "" otherw
 and plan (a mapf.Plan, None unless solved).
 )doc")
       .def_property_readonly("solved", &Result::solved, "Whether a plan was found.")
-      .def_property_readonly("status", [](const Result& r) { return std::string(statusName(r.r.status)); },
-                             "\"solved\", \"timeout\", \"infeasible\" or \"error\".")
+      .def_property_readonly(
+          "status", [](const Result& r) { return std::string(statusName(r.r.status)); },
+          "\"solved\", \"timeout\", \"infeasible\" or \"error\".")
       .def_readonly("solver", &Result::solver, "The solver's name.")
       .def_readonly("map", &Result::map, "The problem's map name.")
       .def_readonly("scen", &Result::scen, "The problem's scenario name.")
       .def_readonly("agents", &Result::agents, "The number of agents.")
       .def_property_readonly(
-          "plan", [](const Result& r) -> std::optional<Plan> {
+          "plan",
+          [](const Result& r) -> std::optional<Plan> {
             if (!r.solved()) return std::nullopt;
             return r.r.plan;
           },
           "The plan (a mapf.Plan) when solved, else None.")
-      .def_property_readonly("soc", [](const Result& r) { return r.cost(r.r.costs.soc); },
-                             "Sum of costs of the plan (None unless solved).")
-      .def_property_readonly("makespan", [](const Result& r) { return r.cost(r.r.costs.makespan); },
-                             "Makespan of the plan (None unless solved).")
-      .def_property_readonly("fuel", [](const Result& r) { return r.cost(r.r.costs.fuel); },
-                             "Sum of fuel of the plan (None unless solved).")
-      .def_property_readonly("runtime_s", [](const Result& r) { return r.r.stats.runtimeSeconds; },
-                             "Wall-clock seconds the solver ran.")
-      .def_property_readonly("expanded", [](const Result& r) { return r.r.stats.expanded; },
-                             "High-level nodes expanded (low-level ones for single-level solvers).")
-      .def_property_readonly("generated", [](const Result& r) { return r.r.stats.generated; },
-                             "High-level nodes generated.")
-      .def_property_readonly("low_level_expanded", [](const Result& r) { return r.r.stats.lowLevelExpanded; },
-                             "Low-level nodes expanded.")
-      .def_property_readonly("low_level_searches", [](const Result& r) { return r.r.stats.lowLevelSearches; },
-                             "Low-level searches run.")
-      .def_property_readonly("message", [](const Result& r) { return r.r.message; },
-                             "Why, when not solved (a refused rule, an unreachable target, ...); \"\" otherwise.")
-      .def("to_dict", &statsDict, "The fields as a dict with the keys of `mapf solve --stats-json`.")
+      .def_property_readonly(
+          "soc", [](const Result& r) { return r.cost(r.r.costs.soc); },
+          "Sum of costs of the plan (None unless solved).")
+      .def_property_readonly(
+          "makespan", [](const Result& r) { return r.cost(r.r.costs.makespan); },
+          "Makespan of the plan (None unless solved).")
+      .def_property_readonly(
+          "fuel", [](const Result& r) { return r.cost(r.r.costs.fuel); },
+          "Sum of fuel of the plan (None unless solved).")
+      .def_property_readonly(
+          "runtime_s", [](const Result& r) { return r.r.stats.runtimeSeconds; },
+          "Wall-clock seconds the solver ran.")
+      .def_property_readonly(
+          "expanded", [](const Result& r) { return r.r.stats.expanded; },
+          "High-level nodes expanded (low-level ones for single-level solvers).")
+      .def_property_readonly(
+          "generated", [](const Result& r) { return r.r.stats.generated; },
+          "High-level nodes generated.")
+      .def_property_readonly(
+          "low_level_expanded", [](const Result& r) { return r.r.stats.lowLevelExpanded; },
+          "Low-level nodes expanded.")
+      .def_property_readonly(
+          "low_level_searches", [](const Result& r) { return r.r.stats.lowLevelSearches; },
+          "Low-level searches run.")
+      .def_property_readonly(
+          "message", [](const Result& r) { return r.r.message; },
+          "Why, when not solved (a refused rule, an unreachable target, ...); \"\" otherwise.")
+      .def("to_dict", &statsDict,
+           "The fields as a dict with the keys of `mapf solve --stats-json`.")
       .def("__bool__", &Result::solved, "True when solved.")
       .def("__repr__", &resultRepr);
 
-  m.def("solve", &solvePy, "problem"_a, "solver"_a = "cbs", "time_limit"_a = 60.0, "params"_a = py::none(),
+  m.def("solve", &solvePy, "problem"_a, "solver"_a = "cbs", "time_limit"_a = 60.0,
+        "params"_a = py::none(),
         R"doc(
 Solves `problem` with the named solver (see mapf.solvers()) within `time_limit` seconds of
 wall-clock time (None: no limit), as `mapf solve --solver NAME -t SEC --param KEY=VALUE`.

@@ -28,13 +28,15 @@ A forbidden conflict of a discrete plan: kind ("vertex", "edge", "following", "c
 "swapping"), the agents involved and the time step t (vertex/edge: the step they meet;
 following/cycle/swapping: the step at which the moves end, t-1 -> t).
 )doc")
-      .def_property_readonly("kind", [](const ConflictReport& c) { return std::string(conflictKindName(c.kind)); },
-                             "The conflict kind's name.")
+      .def_property_readonly(
+          "kind", [](const ConflictReport& c) { return std::string(conflictKindName(c.kind)); },
+          "The conflict kind's name.")
       .def_readonly("agents", &ConflictReport::agents, "The agents' indices.")
       .def_readonly("t", &ConflictReport::t, "The time step.")
       .def("__repr__", [](const ConflictReport& c) {
         return "<mapf.Conflict " + std::string(conflictKindName(c.kind)) + " of agents " +
-               py::repr(py::cast(c.agents)).cast<std::string>() + " at t=" + std::to_string(c.t) + ">";
+               py::repr(py::cast(c.agents)).cast<std::string>() + " at t=" + std::to_string(c.t) +
+               ">";
       });
 
   py::class_<CollisionReport>(m, "Collision", R"doc(
@@ -42,15 +44,18 @@ A collision of a continuous plan between two agents over [t_enter, t_exit] (t_ex
 when the overlap lasts forever, both resting). kind: "vertex-vertex" (both waiting),
 "edge-vertex" (one moving), "edge-edge" (both moving).
 )doc")
-      .def_readonly("kind", &CollisionReport::kind, "\"vertex-vertex\", \"edge-vertex\" or \"edge-edge\".")
+      .def_readonly("kind", &CollisionReport::kind,
+                    "\"vertex-vertex\", \"edge-vertex\" or \"edge-edge\".")
       .def_readonly("agents", &CollisionReport::agents, "The agents' indices.")
       .def_readonly("t_enter", &CollisionReport::tEnter, "When the overlap starts.")
       .def_readonly("t_exit", &CollisionReport::tExit, "When it ends (inf: never).")
-      .def_property_readonly("t", [](const CollisionReport& c) { return py::make_tuple(c.tEnter, c.tExit); },
-                             "(t_enter, t_exit), as in `mapf validate --json`.")
+      .def_property_readonly(
+          "t", [](const CollisionReport& c) { return py::make_tuple(c.tEnter, c.tExit); },
+          "(t_enter, t_exit), as in `mapf validate --json`.")
       .def("__repr__", [](const CollisionReport& c) {
-        return "<mapf.Collision " + c.kind + " of agents " + py::repr(py::cast(c.agents)).cast<std::string>() +
-               " over [" + py::repr(py::float_(c.tEnter)).cast<std::string>() + ", " +
+        return "<mapf.Collision " + c.kind + " of agents " +
+               py::repr(py::cast(c.agents)).cast<std::string>() + " over [" +
+               py::repr(py::float_(c.tEnter)).cast<std::string>() + ", " +
                py::repr(py::float_(c.tExit)).cast<std::string>() + "]>";
       });
 
@@ -62,19 +67,23 @@ soc, makespan, fuel.
 )doc")
       .def_readonly("valid", &ValidationReport::valid, "Whether the plan is a solution.")
       .def_readonly("errors", &ValidationReport::errors, "Path errors, one line of text each.")
-      .def_readonly("conflicts", &ValidationReport::conflicts, "Forbidden conflicts (discrete plans).")
+      .def_readonly("conflicts", &ValidationReport::conflicts,
+                    "Forbidden conflicts (discrete plans).")
       .def_readonly("collisions", &ValidationReport::collisions, "Collisions (continuous plans).")
       .def_readonly("soc", &ValidationReport::soc, "Sum of costs.")
       .def_readonly("makespan", &ValidationReport::makespan, "Makespan.")
       .def_readonly("fuel", &ValidationReport::fuel, "Sum of fuel.")
       .def("to_json", &validationReportJson, "The report as `mapf validate --json` prints it.")
-      .def("to_text", [](const ValidationReport& r, const Problem& p) { return validationReportText(r, p); },
-           "problem"_a, "The report as `mapf validate` prints it.")
-      .def("__bool__", [](const ValidationReport& r) { return r.valid; }, "True when valid.")
+      .def(
+          "to_text",
+          [](const ValidationReport& r, const Problem& p) { return validationReportText(r, p); },
+          "problem"_a, "The report as `mapf validate` prints it.")
+      .def(
+          "__bool__", [](const ValidationReport& r) { return r.valid; }, "True when valid.")
       .def("__repr__", [](const ValidationReport& r) {
-        return std::string("<mapf.Report ") + (r.valid ? "valid" : "invalid") + ": " + std::to_string(r.errors.size()) +
-               " errors, " + std::to_string(r.conflicts.size()) + " conflicts, " +
-               std::to_string(r.collisions.size()) + " collisions>";
+        return std::string("<mapf.Report ") + (r.valid ? "valid" : "invalid") + ": " +
+               std::to_string(r.errors.size()) + " errors, " + std::to_string(r.conflicts.size()) +
+               " conflicts, " + std::to_string(r.collisions.size()) + " collisions>";
       });
 
   m.def("validate", &validateReleased, "problem"_a, "plan"_a, "continuous"_a = false, R"doc(
