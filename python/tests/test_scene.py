@@ -1,4 +1,6 @@
 """Scenes: an OMPL roadmap, the scene's problem on it, CCBS, the obstacle check."""
+from pathlib import Path
+
 import pytest
 
 import mapf
@@ -45,11 +47,12 @@ def test_a_plan_through_an_obstacle_is_reported(corridors, tmp_path):
     problem = mapf.scene_problem(corridors, roadmap)
     result = mapf.solve(problem, "ccbs", 30)
     assert result.solved
-    # The same agents in a scene with a pillar at the crossing, where every path passes.
+    # The same agents in a scene with a pillar in the crossing, which leaves gaps of 0.3 for
+    # agents of radius 0.3: every path through the crossing touches it.
     blocked = tmp_path / "blocked.yaml"
-    text = (corridors.file and open(corridors.file).read())
-    text = text.replace("obstacles:\n", "obstacles:\n  - {type: circle, center: [5, 5], radius: 0.9}\n")
-    blocked.write_text(text)
+    text = Path(corridors.file).read_text()
+    blocked.write_text(text.replace("obstacles:\n",
+                                    "obstacles:\n  - {type: circle, center: [5, 5], radius: 0.9}\n"))
     scene = mapf.read_scene(blocked)
     report = mapf.validate_in_scene(scene, problem, result.plan)
     assert not report.valid
