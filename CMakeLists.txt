@@ -4,6 +4,8 @@ project(mapf VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The static libraries also link into the Python module (python/), a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -108,4 +110,10 @@ endif()
 if(MAPF_BUILD_TESTS)
   add_test(NAME FetchData.FileMirrorOfTheBundledSample
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/fetch_data_test.sh ${CMAKE_SOURCE_DIR})
+endif()
+
+# python/: the Python bindings (`import mapf`, pybind11); docs/python.md.
+option(MAPF_PYTHON "Build the Python bindings" OFF)
+if(MAPF_PYTHON)
+  add_subdirectory(python)
 endif()
