@@ -94,6 +94,134 @@ TEST(IoJson, MalformedDocumentsNameTheLine) {
   expectParseError(std::string(10000, '['), 1, "nested too deeply");  // no stack overflow
 }
 
+TEST(IoJson, LinesInANestedMultiLineDocument) {
+  const json::Value v = parse(
+      "\n"                                   // 1
+      "{\"agents\": [\n"                     // 2
+      "    {\"id\": 0,\n"                    // 3
+      "     \"path\": [{\"t\": 0, \"x\": 1},\n"  // 4
+      "              {\"t\": 1,\n"           // 5
+      "               \"x\": [],\n"          // 6
+      "\n"                                   // 7
+      "               \"y\": {}}]},\n"       // 8
+      "    {\"id\":\n"                       // 9
+      "\n"                                   // 10
+      "      \"late\"}\n"                    // 11
+      "  ],\n"                               // 12
+      "  \"rules\": {\"forbid\": [\"vertex\",\n"  // 13
+      "                        \"edge\"]}}\n");  // 14
+  EXPECT_EQ(v.line(), 2);
+  const json::Value& agents = *v.find("agents");
+  EXPECT_EQ(agents.line(), 2);
+  const json::Value& a0 = agents.items()[0];
+  EXPECT_EQ(a0.line(), 3);
+  EXPECT_EQ(a0.find("id")->line(), 3);
+  const json::Value& path = *a0.find("path");
+  EXPECT_EQ(path.line(), 4);
+  EXPECT_EQ(path.items()[0].line(), 4);
+  EXPECT_EQ(path.items()[0].find("x")->line(), 4);
+  EXPECT_EQ(path.items()[1].line(), 5);
+  EXPECT_EQ(path.items()[1].find("t")->line(), 5);
+  EXPECT_EQ(path.items()[1].find("x")->line(), 6);  // an empty list
+  EXPECT_EQ(path.items()[1].find("y")->line(), 8);  // an empty object after a blank line
+  EXPECT_EQ(agents.items()[1].line(), 9);
+  EXPECT_EQ(agents.items()[1].find("id")->line(), 11);  // a value starts where it is, not at its key
+  const json::Value& forbid = *v.find("rules")->find("forbid");
+  EXPECT_EQ(forbid.line(), 13);
+  EXPECT_EQ(forbid.items()[0].line(), 13);
+  EXPECT_EQ(forbid.items()[1].line(), 14);
+}
+
+TEST(IoJson, NumbersAtTheEndOfALineOrOfTheFile) {
+  // The lexer knows a number has ended only when it has read the next character, which
+  // here is the newline: the number still belongs to the line before.
+  const json::Value list = parse("[1,\n-2\n,\n3.5\n\n,4e2\n]");
+  ASSERT_EQ(list.items().size(), 4u);
+  EXPECT_EQ(list.items()[0].line(), 1);
+  EXPECT_EQ(list.items()[1].line(), 2);
+  EXPECT_EQ(list.items()[2].line(), 4);
+  EXPECT_EQ(list.items()[3].line(), 6);
+  const json::Value obj = parse("{\"a\":\n  7\n,\"b\": 8\r\n,\"c\": true\n,\"d\": null\n}");
+  EXPECT_EQ(obj.find("a")->line(), 2);
+  EXPECT_EQ(obj.find("b")->line(), 3);  // Windows line ends
+  EXPECT_EQ(obj.find("c")->line(), 4);
+  EXPECT_EQ(obj.find("d")->line(), 5);
+  EXPECT_EQ(parse("5").line(), 1);  // the end of the text right after the number
+  EXPECT_EQ(parse("\n\n-5.25").line(), 3);
+  EXPECT_EQ(parse("\n\n5\n").line(), 3);
+  EXPECT_EQ(parse("\n\n5\n\n\n").asNumber(), 5);
+  // Errors after a number at the end of a line are on the line that follows.
+  expectParseError("[1\n2]", 2, "expected ',' or ']' in list, got '2'");
+  expectParseError("[1]\n\n7", 3, "extra text");
+}
+
+TEST(IoJson, DuplicateKeysAreErrorsOnTheirLine) {
+  expectParseError("{\"a\": 1, \"a\": 1}", 1, "duplicate key \"a\"");
+  expectParseError("{\n\"x\": {\"k\": 1,\n\n \"k\": [2]}}", 4, "duplicate key \"k\"");
+  // The same key in different objects is fine.
+  const json::Value v = parse("[{\"a\": 1}, {\"a\": 2, \"b\": {\"a\": 3}}]");
+  EXPECT_EQ(v.items()[1].find("b")->find("a")->asNumber(), 3);
+  // Large objects (checked with a set) too: the 41st key repeats the 7th.
+  std::string big = "{";
+  for (int i = 0; i < 40; ++i) big += "\"k" + std::to_string(i) + "\": " + std::to_string(i) + ",\n";
+  EXPECT_EQ(parse(big + "\"last\": 0}").members().size(), 41u);
+  expectParseError(big + "\"k7\": 0}", 41, "duplicate key \"k7\"");
+}
+
+TEST(IoJson, TruncatedDocumentsNameTheLineOfWhatIsOpen) {
+  expectParseError("{\"agents\": [\n  {\"start\": [0, 1]},\n", 1, "list opened here is never closed");
+  expectParseError("{\"agents\": [\n  {\"start\": [0, 1],\n", 2,
+                   "object opened here is never closed");
+  expectParseError("[\n  {\"start\": [0,\n", 2, "list opened here is never closed");
+  expectParseError("[\n  {\"a\": 1\n\n", 2, "object opened here is never closed");
+  expectParseError("[1,\n\"abc", 2, "string opened here is never closed");
+  expectParseError("{\n\"a\"\n", 3, "expected ':' after key \"a\", got end of file");
+  expectParseError("{\n\"a\":\n", 3, "unexpected end of file (expected a value)");
+  expectParseError("[\n-", 2, "a digit must follow '-'");
+  expectParseError("[\nnul", 2, "unexpected text 'n'");
+  expectParseError("\n\n", 3, "file is empty");
+  // Every prefix of a document is an error on a line of that prefix.
+  const std::string doc = "{\"agents\": [\n  {\"start\": [0, 1], \"goal\": [2, 3]},\n"
+                          "  {\"start\": [4, 5], \"goal\": [6, 7], \"name\": \"b\"}\n],\n"
+                          "\"rules\": {\"forbid\": [\"vertex\"], \"radius\": 0.25}}\n";
+  EXPECT_NO_THROW(parse(doc));
+  for (size_t k = 0; k + 1 < doc.size(); ++k) {
+    const std::string prefix = doc.substr(0, k);
+    int lines = 1;
+    for (char c : prefix) lines += c == '\n';
+    try {
+      parse(prefix);
+      ADD_FAILURE() << "prefix of " << k << " characters parsed";
+    } catch (const InputError& e) {
+      EXPECT_GE(e.line(), 1) << e.what();
+      EXPECT_LE(e.line(), lines) << e.what();
+    }
+  }
+}
+
+TEST(IoJson, MoreMalformedDocuments) {
+  expectParseError("[0-1]", 1, "expected ',' or ']' in list, got '-'");
+  expectParseError("[\n08e]", 2, "leading zeros");
+  expectParseError("07", 1, "leading zeros");
+  expectParseError("{\"a\": ]}", 1, "unexpected ']' (expected a value)");
+  expectParseError("{\"a\" // c\n: 1}", 1, "expected ':' after key \"a\", got '/'");
+  expectParseError("[\"a\\", 1, "string opened here is never closed");
+  expectParseError("[1] \"abc", 1, "extra text after the JSON value: '\"'");
+  expectParseError("[\"a\x01\"]", 1, "control character");
+  expectParseError("[\x01]", 1, "unexpected byte 0x01");
+  // Strings must be UTF-8 (RFC 8259): Latin-1, overlong forms and surrogates are refused.
+  expectParseError("[\n\"caf\xe9\"]", 2, "not UTF-8");
+  expectParseError("[\"\xc0\xaf\"]", 1, "not UTF-8");
+  expectParseError("[\"\xed\xa0\x80\"]", 1, "not UTF-8");
+  expectParseError("[\"\xf4\x90\x80\x80\"]", 1, "not UTF-8");
+  expectParseError("[\"\xe2\x82\"]", 1, "not UTF-8");
+  EXPECT_EQ(parse("[\"caf\xc3\xa9\"]").items()[0].asString(), "caf\xc3\xa9");
+  EXPECT_EQ(parse("[\"\xe2\x82\xac \xf0\x9f\x98\x80\"]").items()[0].asString(), "\xe2\x82\xac \xf0\x9f\x98\x80");
+  // Values may sit 256 lists or objects deep.
+  EXPECT_NO_THROW(parse(std::string(257, '[') + std::string(257, ']')));
+  expectParseError("\n" + std::string(258, '[') + std::string(258, ']'), 2, "nested too deeply");
+}
+
 TEST(IoJson, MissingFileIsAnInputError) {
   expectInputError([] { json::parseFile("/nonexistent/dir/x.json"); }, "/nonexistent/dir/x.json:",
                    "cannot open");

@@ -11,9 +11,8 @@ using mapf::testing::runTool;
 
 namespace {
 
-// Relative to the repository root, where runTool runs the command.
-const std::string kMap = "data/benchmarks/movingai/maps/random-32-32-10.map";
-const std::string kScen = "data/benchmarks/movingai/scen-random/random-32-32-10-random-1.scen";
+const std::string kMap = "../shared/data/movingai/maps/random-32-32-10.map";
+const std::string kScen = "../shared/data/movingai/scen-random/random-32-32-10-random-1.scen";
 
 std::string tempPath(const std::string& name) { return ::testing::TempDir() + name; }
 
@@ -100,4 +99,29 @@ TEST(ToolCli, UnreachableTargetIsInfeasibleAtOnce) {
   auto r = runTool("solve --instance " + inst + " -t 30 --stats-json", "infeasible");
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.out.find("\"status\": \"infeasible\""), std::string::npos) << r.out << r.err;
+}
+
+TEST(ToolCli, UsageErrorsAreOneLineWithExitTwo) {
+  const std::string problem = "-m data/maps/empty-8-8.map -a data/scen/empty-8-8-random-1.scen";
+  const struct {
+    std::string args, err;
+  } cases[] = {
+      {"validate " + problem + " -k 2 -p", "mapf validate: option --plan needs a value\n"},
+      {"solve " + problem + " -k 2 --stats-json=yes",
+       "mapf solve: option --stats-json takes no value\n"},
+      {"solve " + problem + " --mapp x", "mapf solve: unknown option '--mapp' (see --help)\n"},
+      // A negative value reaches the command, which rejects it.
+      {"solve " + problem + " -k -3", "mapf solve: --agents must be at least 1\n"},
+      {"solve " + problem + " -k two", "mapf solve: option --agents needs an integer, not 'two'\n"},
+      {"solve " + problem + " -k 2 -5", "mapf solve: unexpected argument '-5'\n"},
+  };
+  for (const auto& c : cases) {
+    auto r = runTool(c.args, "usage");
+    EXPECT_EQ(r.exitCode, 2) << c.args;
+    EXPECT_EQ(r.err, c.err) << c.args;
+  }
+  // Repeated options: the last value counts (here 2 agents, not 9).
+  auto r = runTool("solve " + problem + " -k 9 --agents 2 --stats-json", "repeat");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("\"agents\": 2,"), std::string::npos) << r.out;
 }

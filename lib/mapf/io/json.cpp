@@ -281,6 +281,31 @@ class Parser {
     }
   }
 
+  /// The length of the well-formed UTF-8 sequence starting at s[i] (a byte >= 0x80), or 0:
+  /// no overlong forms, no UTF-16 surrogates, nothing above U+10FFFF.
+  static size_t utf8Length(const std::string& s, size_t i) {
+    const auto byte = [&](size_t k) { return k < s.size() ? static_cast<unsigned char>(s[k]) : 0u; };
+    const unsigned b0 = byte(i);
+    size_t n;
+    unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+    if (b0 >= 0xC2 && b0 <= 0xDF) n = 2;
+    else if (b0 >= 0xE0 && b0 <= 0xEF) {
+      n = 3;
+      if (b0 == 0xE0) lo = 0xA0;
+      if (b0 == 0xED) hi = 0x9F;
+    } else if (b0 >= 0xF0 && b0 <= 0xF4) {
+      n = 4;
+      if (b0 == 0xF0) lo = 0x90;
+      if (b0 == 0xF4) hi = 0x8F;
+    } else {
+      return 0;
+    }
+    if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+    for (size_t k = 2; k < n; ++k)
+      if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+    return n;
+  }
+
   std::string string() {
     const int openLine = line_;
     ++pos_;  // '"'
@@ -292,6 +317,13 @@ class Parser {
       if (c == '\n') fail(openLine, "string opened here is not closed on its line");
       if (static_cast<unsigned char>(c) < 0x20)
         fail(line_, "control character in a string (write it as an escape such as \\t)");
+      if (static_cast<unsigned char>(c) >= 0x80) {  // JSON text is UTF-8 (RFC 8259, section 8.1)
+        const size_t n = utf8Length(s_, pos_ - 1);
+        if (n == 0) fail(line_, "a string holds bytes that are not UTF-8");
+        out.append(s_, pos_ - 1, n);
+        pos_ += n - 1;
+        continue;
+      }
       if (c != '\\') {
         out += c;
         continue;

@@ -4,7 +4,15 @@
 // report semantic errors as "FILE:LINE: what is wrong" (see json::Source below).
 // Objects keep their members in document order; duplicate keys are a parse error.
 // Numbers are doubles; the writer prints integral values as integers and every other
-// finite value in the shortest form that reads back to the same double.
+// finite value in the shortest form that reads back to the same double. Strings must be
+// UTF-8.
+//
+// Why not nlohmann-json (tried, on a 6.1 MB plan of 1000 agents): its DOM keeps no positions,
+// so a line per value needs a newline-counting input iterator with a lookahead correction and
+// about 140 lines that rebuild mapf's error messages from nlohmann's wording (they break when
+// that wording changes); parsing was 1.5 times slower (0.117 s against 0.078 s) for the same
+// amount of code (566 lines against 568); its writer prints 3.0 for 3, spreads [3, 5] over
+// lines when indenting, and is not always shortest (305 of 100,000 random doubles differ).
 #include <string>
 #include <type_traits>
 #include <utility>
