@@ -11,6 +11,10 @@ endif()
 option(MAPF_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(MAPF_BUILD_TESTS "Build the GoogleTest suite" ON)
 
+include(GNUInstallDirs)
+# The static libraries also go into shared objects (the Python extension module).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 # Aggregates with default member initializers are often initialised partly, on purpose.
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 if(MAPF_WERROR)
@@ -23,7 +27,11 @@ find_package(tinyxml2 REQUIRED)
 find_package(Threads REQUIRED)
 file(GLOB_RECURSE MAPF_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*.cpp)
 add_library(mapf_core STATIC ${MAPF_CORE_SOURCES})
-target_include_directories(mapf_core PUBLIC ${CMAKE_SOURCE_DIR}/lib)
+add_library(mapf::core ALIAS mapf_core)
+set_target_properties(mapf_core PROPERTIES EXPORT_NAME core)
+target_include_directories(mapf_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(mapf_core PUBLIC cxx_std_17)
 target_link_libraries(mapf_core PUBLIC tinyxml2::tinyxml2 Threads::Threads)
 
 # geometry/: shapes and swept-volume conflicts (FCL, libccd, Eigen, CGAL).
@@ -35,7 +43,10 @@ if(MAPF_GEOMETRY_SOURCES)
   pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
   find_package(CGAL REQUIRED)  # convex hulls in 3D (geometry/convex_hull.cpp)
   add_library(mapf_geometry STATIC ${MAPF_GEOMETRY_SOURCES})
-  target_include_directories(mapf_geometry PUBLIC ${CMAKE_SOURCE_DIR}/geometry)
+  add_library(mapf::geometry ALIAS mapf_geometry)
+  set_target_properties(mapf_geometry PROPERTIES EXPORT_NAME geometry)
+  target_include_directories(mapf_geometry PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/geometry> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(mapf_geometry PUBLIC mapf_core Eigen3::Eigen fcl PkgConfig::CCD CGAL::CGAL)
   # bench/geometry.sh: pair queries per second and roadmap annotation time (not part of ctest).
   add_executable(mapf_geometry_bench ${CMAKE_SOURCE_DIR}/bench/geometry_bench.cpp)
@@ -47,13 +58,13 @@ file(GLOB_RECURSE MAPF_ROADMAP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/roa
 if(MAPF_ROADMAP_SOURCES)
   find_package(ompl REQUIRED)
   find_package(yaml-cpp REQUIRED)  # scene files (roadmaps/scene.cpp)
+  include(${PROJECT_SOURCE_DIR}/cmake/mapfOmplTarget.cmake)  # mapf::ompl: libompl, system headers
   add_library(mapf_roadmaps STATIC ${MAPF_ROADMAP_SOURCES})
-  target_include_directories(mapf_roadmaps PUBLIC ${CMAKE_SOURCE_DIR}/roadmaps)
-  target_include_directories(mapf_roadmaps SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})  # OMPL's headers warn under -Wpedantic
-  # libompl alone: Debian's omplConfig also lists boost .so links (filesystem) that only
-  # boost's -dev packages install; libompl.so records its own dependencies.
-  list(GET OMPL_LIBRARIES 0 MAPF_OMPL_LIBRARY)
-  target_link_libraries(mapf_roadmaps PUBLIC mapf_core mapf_geometry ${MAPF_OMPL_LIBRARY} yaml-cpp)
+  add_library(mapf::roadmaps ALIAS mapf_roadmaps)
+  set_target_properties(mapf_roadmaps PROPERTIES EXPORT_NAME roadmaps)
+  target_include_directories(mapf_roadmaps PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/roadmaps> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(mapf_roadmaps PUBLIC mapf_core mapf_geometry mapf::ompl yaml-cpp)
 endif()
 
 # tools/: the `mapf` command.
@@ -87,6 +98,8 @@ if(MAPF_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE MAPF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  # tests/install/ holds programs built against the installed package, not test sources.
+  list(FILTER MAPF_TEST_SOURCES EXCLUDE REGEX "/tests/install/")
   add_executable(mapf_tests ${MAPF_TEST_SOURCES})
   target_include_directories(mapf_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(mapf_tests PRIVATE mapf_core mapf_tool_lib GTest::gtest GTest::gtest_main)
@@ -102,4 +115,69 @@ if(MAPF_BUILD_TESTS)
     MAPF_BINARY="$<TARGET_FILE:mapf>")
   add_dependencies(mapf_tests mapf)
   gtest_discover_tests(mapf_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+
+  # Installs this build into <build>/test-install, builds examples/cpp against it with
+  # find_package(mapf) and a one-file program with pkg-config, and runs them.
+  if(TARGET mapf_roadmaps)
+    add_test(NAME install.package_builds_and_runs_the_examples
+             COMMAND ${CMAKE_SOURCE_DIR}/tests/install/test_install.sh
+                     ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_CXX_COMPILER}
+                     "${CMAKE_CXX_COMPILER_LAUNCHER}")
+    set_tests_properties(install.package_builds_and_runs_the_examples PROPERTIES
+                         LABELS install TIMEOUT 900 RUN_SERIAL TRUE)
+  endif()
 endif()
+
+# Install and export: headers under include/mapf/, the static libraries, the `mapf` tool,
+# a CMake package (find_package(mapf): mapf::core, mapf::geometry, mapf::roadmaps) and a
+# pkg-config file for the core library (docs/library.md).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/lib/mapf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.hpp")
+set(MAPF_EXPORTED_TARGETS mapf_core)
+if(TARGET mapf_geometry)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/geometry/mapf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          FILES_MATCHING PATTERN "*.hpp")
+  list(APPEND MAPF_EXPORTED_TARGETS mapf_geometry)
+endif()
+if(TARGET mapf_roadmaps)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/roadmaps/mapf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          FILES_MATCHING PATTERN "*.hpp")
+  list(APPEND MAPF_EXPORTED_TARGETS mapf_roadmaps)
+endif()
+install(TARGETS ${MAPF_EXPORTED_TARGETS} EXPORT mapfTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS mapf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+include(CMakePackageConfigHelpers)
+set(MAPF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mapf)
+# A static mapf_core lists even a PRIVATE nlohmann_json in its link interface
+# ($<LINK_ONLY:...>), so the package must find it whenever the build linked it.
+if(TARGET nlohmann_json::nlohmann_json)
+  set(MAPF_CORE_USES_NLOHMANN_JSON TRUE)
+else()
+  set(MAPF_CORE_USES_NLOHMANN_JSON FALSE)
+endif()
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mapfConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/mapfConfig.cmake
+                              INSTALL_DESTINATION ${MAPF_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/mapfConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(EXPORT mapfTargets NAMESPACE mapf:: DESTINATION ${MAPF_CMAKE_DIR})
+install(FILES ${PROJECT_BINARY_DIR}/mapfConfig.cmake ${PROJECT_BINARY_DIR}/mapfConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/mapfOmplTarget.cmake
+        DESTINATION ${MAPF_CMAKE_DIR})
+
+# pkg-config: prefix relative to the .pc file, so `cmake --install --prefix P` relocates it.
+file(RELATIVE_PATH MAPF_PC_PREFIX_FROM_PCDIR ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig
+     ${CMAKE_INSTALL_PREFIX})
+string(REGEX REPLACE "/$" "" MAPF_PC_PREFIX_FROM_PCDIR "${MAPF_PC_PREFIX_FROM_PCDIR}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/mapf-core.pc.in ${PROJECT_BINARY_DIR}/mapf-core.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/mapf-core.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# ---------------------------------------------------------------------------------------
+# Python bindings (another change adds python/): keep this block last, after the targets.
+# option(MAPF_PYTHON "Build the Python extension module" OFF)
+# if(MAPF_PYTHON)
+#   add_subdirectory(python)
+# endif()
+# ---------------------------------------------------------------------------------------
