@@ -47,7 +47,9 @@ if(MAPF_GEOMETRY_SOURCES)
   set_target_properties(mapf_geometry PROPERTIES EXPORT_NAME geometry)
   target_include_directories(mapf_geometry PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/geometry> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(mapf_geometry PUBLIC mapf_core Eigen3::Eigen fcl PkgConfig::CCD CGAL::CGAL)
+  target_link_libraries(mapf_geometry PUBLIC mapf_core Eigen3::Eigen fcl PkgConfig::CCD)
+  # No public header includes CGAL; private, so its compile options (-frounding-math) stay here.
+  target_link_libraries(mapf_geometry PRIVATE CGAL::CGAL)
   # bench/geometry.sh: pair queries per second and roadmap annotation time (not part of ctest).
   add_executable(mapf_geometry_bench ${CMAKE_SOURCE_DIR}/bench/geometry_bench.cpp)
   target_link_libraries(mapf_geometry_bench PRIVATE mapf_geometry)
@@ -98,8 +100,6 @@ if(MAPF_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE MAPF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
-  # tests/install/ holds programs built against the installed package, not test sources.
-  list(FILTER MAPF_TEST_SOURCES EXCLUDE REGEX "/tests/install/")
   add_executable(mapf_tests ${MAPF_TEST_SOURCES})
   target_include_directories(mapf_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(mapf_tests PRIVATE mapf_core mapf_tool_lib GTest::gtest GTest::gtest_main)
@@ -116,6 +116,10 @@ if(MAPF_BUILD_TESTS)
   add_dependencies(mapf_tests mapf)
   gtest_discover_tests(mapf_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 
+  # The code shown in docs/library.md is examples/cpp/'s.
+  add_test(NAME docs.library_code_is_the_examples
+           COMMAND ${CMAKE_SOURCE_DIR}/tests/docs/check_doc_code.sh ${CMAKE_SOURCE_DIR})
+  set_tests_properties(docs.library_code_is_the_examples PROPERTIES LABELS docs)
   # Installs this build into <build>/test-install, builds examples/cpp against it with
   # find_package(mapf) and a one-file program with pkg-config, and runs them.
   if(TARGET mapf_roadmaps)

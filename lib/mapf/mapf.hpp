@@ -26,6 +26,9 @@
 /// geometric scenes and OMPL roadmaps are in <mapf/roadmaps/roadmaps.hpp>.
 /// docs/library.md walks through the whole API.
 
+/// \namespace mapf
+/// \brief The core library (mapf::core): model, solvers, validators and file formats.
+
 #include <mapf/api/solve.hpp>
 #include <mapf/api/validate.hpp>
 #include <mapf/io/ccbs_xml.hpp>

@@ -6,8 +6,9 @@
 #   2. find_package(mapf) defines mapf::core / geometry / roadmaps whose dependencies are all
 #      found by mapfConfig.cmake (tests/install/consumer);
 #   3. examples/cpp configures and builds against the package in a fresh build folder, and
-#      both programs solve and validate bundled problems;
-#   4. a one-file program compiled with `pkg-config --cflags --libs mapf-core` links and runs.
+#      its programs solve and validate bundled problems;
+#   4. examples/cpp/grid.cpp compiled alone with `pkg-config --cflags --libs mapf-core` links
+#      and runs.
 # Usage: test_install.sh SOURCE_DIR BUILD_DIR CXX_COMPILER [COMPILER_LAUNCHER]
 set -euo pipefail
 src=$1
@@ -69,6 +70,7 @@ expect_success grid '^status solved agents 20 soc [0-9.]+ makespan [0-9.]+ valid
   "$work/examples/grid"
 expect_success grid-cbs '^status solved agents 6 soc [0-9.]+ makespan [0-9.]+ valid yes$' \
   "$work/examples/grid" "$src/data/maps/empty-8-8.map" "$src/data/scen/empty-8-8-random-1.scen" 6 cbs
+expect_success tour '^tour: every plan is valid$' "$work/examples/tour" "$src/data" "$work"
 expect_success fleet '^status solved agents 3 soc [0-9.]+ valid yes$' "$work/examples/fleet"
 expect_success fleet-3d '^status solved agents 2 soc [0-9.]+ valid yes$' \
   "$work/examples/fleet" "$src/data/scenes/shelves_3d.yaml"
@@ -82,9 +84,9 @@ status=0
 flags=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs mapf-core) ||
   fail "pkg-config --cflags --libs mapf-core failed"
 # shellcheck disable=SC2086  # the flags are words
-logged pkg-config-build "$cxx" -std=c++17 "$src/tests/install/pkg_config_program.cpp" $flags \
-  -o "$work/pkg_config_program"
-expect_success pkg-config '^solved 4 valid$' "$work/pkg_config_program" \
-  "$src/data/maps/empty-8-8.map" "$src/data/scen/empty-8-8-random-1.scen" 4
+logged pkg-config-build "$cxx" -std=c++17 -DMAPF_EXAMPLES_DATA="\"$src/data\"" \
+  "$src/examples/cpp/grid.cpp" $flags -o "$work/grid-pkg-config"
+expect_success grid-pkg-config '^status solved agents 20 soc [0-9.]+ makespan [0-9.]+ valid yes$' \
+  "$work/grid-pkg-config"
 
 echo "test_install: the installed package builds and runs the examples ($prefix)"

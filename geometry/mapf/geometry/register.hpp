@@ -6,6 +6,8 @@
 // lib/search/footprint_geometry.hpp, lib/validate/shaped_validator.hpp). A program that links
 // mapf::geometry calls this once before it solves or validates problems with shaped agents.
 
+/// \namespace mapf::geometry
+/// \brief Agents with shapes (mapf::geometry): exact timed collision queries with FCL and CGAL.
 namespace mapf::geometry {
 
 /// Registers the CCBS shape geometry, the grid footprints of CBS and PP, and the shaped

@@ -16,10 +16,10 @@ using SolverParams = std::map<std::string, std::string>;
 
 /// What a registered solver is, for listings and user interfaces.
 struct SolverInfo {
-  std::string name;
-  std::string description;
-  bool optimal = false;  ///< returns optimal plans for the problem's objective
-  std::vector<ParamSpec> params;
+  std::string name;         ///< what mapf::solve takes ("cbs", "cbsh", "ccbs", ...)
+  std::string description;  ///< one line
+  bool optimal = false;     ///< returns optimal plans for the problem's objective
+  std::vector<ParamSpec> params;  ///< its parameters, with defaults
 };
 
 /// Every registered solver (the built-in ones are registered on the first call).

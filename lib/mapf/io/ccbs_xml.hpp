@@ -28,17 +28,23 @@ inline double ccbsDefaultAgentSize() { return std::sqrt(2.0) / 4.0; }
 /// Reads a grid map XML into a GridMap (cell (x = j, y = i)).
 GridMap readCcbsMap(const std::string& path);
 
-/// True when the file's root element is <root> (a grid map), false for anything else
-/// (e.g. <graphml>, a roadmap). Throws InputError when the file is not well-formed XML.
+/// True when the file's root element is `<root>` (a grid map), false for anything else
+/// (e.g. `<graphml>`, a roadmap). Throws InputError when the file is not well-formed XML.
 bool isCcbsGridMap(const std::string& path);
 
-/// One <agent> of a task file, as written: grid cells (i, j) and/or vertex ids.
+/// One `<agent>` of a task file, as written: grid cells (i, j) and/or vertex ids.
 struct CcbsTask {
-  bool hasCells = false, hasIds = false;
-  int startI = 0, startJ = 0, goalI = 0, goalJ = 0;
-  int startId = -1, goalId = -1;
-  int line = 0;
+  bool hasCells = false;  ///< start_i, start_j, goal_i, goal_j are given
+  bool hasIds = false;    ///< start_id, goal_id are given
+  int startI = 0;         ///< start row
+  int startJ = 0;         ///< start column
+  int goalI = 0;          ///< goal row
+  int goalJ = 0;          ///< goal column
+  int startId = -1;       ///< start vertex (GraphML node order; i * width + j on grids)
+  int goalId = -1;        ///< goal vertex
+  int line = 0;           ///< line of the element, for messages
 };
+/// The agents of a task file in document order; throws InputError.
 std::vector<CcbsTask> readCcbsTasks(const std::string& path);
 
 /// Agents of a task file on a grid: the first `numAgents` (all when < 0), with the given
@@ -50,21 +56,22 @@ std::vector<Agent> readCcbsAgents(const std::string& path, const Grid& grid, int
 std::vector<Agent> readCcbsAgents(const std::string& path, const Graph& graph, int numAgents = -1,
                                   double radius = ccbsDefaultAgentSize());
 
-/// Continuous-CBS's <algorithm> settings. Missing elements keep these defaults (those of
+/// Continuous-CBS's `<algorithm>` settings. Missing elements keep these defaults (those of
 /// Continuous-CBS's const.h); a value that does not parse is an InputError.
 struct CcbsConfig {
-  bool useCardinal = false;
-  bool useDisjointSplitting = false;
-  int hlhType = 0;        // 0: none, 1: LP (simplex), 2: greedy disjoint conflicts
-  int connectedness = 2;  // k of the 2^k neighbourhood: 2, 3, 4 or 5
-  double focalWeight = 1.0;
-  double agentSize = ccbsDefaultAgentSize();  // the agents' radius; any value >= 0 (upstream
-                                              // accepts only up to 0.5)
-  double timelimit = 30;                      // seconds; <= 0 in the file: unlimited (+inf)
-  double precision = 1e-6;
+  bool useCardinal = false;           ///< use_cardinal: prefer cardinal conflicts
+  bool useDisjointSplitting = false;  ///< use_disjoint_splitting
+  int hlhType = 0;        ///< 0: none, 1: LP (simplex), 2: greedy disjoint conflicts
+  int connectedness = 2;  ///< k of the 2^k neighbourhood: 2, 3, 4 or 5
+  double focalWeight = 1.0;  ///< focal_weight (1: optimal)
+  /// The agents' radius; any value >= 0 (upstream accepts only up to 0.5).
+  double agentSize = ccbsDefaultAgentSize();
+  double timelimit = 30;    ///< seconds; <= 0 in the file: unlimited (+inf)
+  double precision = 1e-6;  ///< Continuous-CBS's time precision
 
-  int neighborhood() const { return 1 << connectedness; }  // 4, 8, 16 or 32
+  int neighborhood() const { return 1 << connectedness; }  ///< 4, 8, 16 or 32
 };
+/// Reads a config file; throws InputError.
 CcbsConfig readCcbsConfig(const std::string& path);
 
 /// Grid problem from Continuous-CBS files: map + task (first numAgents) with the config's
@@ -76,9 +83,10 @@ Problem loadCcbsGridProblem(const std::string& mapPath, const std::string& taskP
 /// target (later waits are dropped); consecutive waits are one section. time = runtime in
 /// seconds; flowtime = sum of the path durations; makespan = the largest.
 /// Like Continuous-CBS, the log starts with a copy of the task file when `taskPath` is given
-/// (an old <log> in it is replaced); otherwise the agents are written from the problem.
+/// (an old `<log>` in it is replaced); otherwise the agents are written from the problem.
 std::string ccbsLogText(const Problem& problem, const Plan& plan, double runtimeSeconds,
                         const std::string& taskPath = "");
+/// Writes ccbsLogText() to `path`.
 void writeCcbsLog(const std::string& path, const Problem& problem, const Plan& plan,
                   double runtimeSeconds, const std::string& taskPath = "");
 
@@ -86,10 +94,13 @@ void writeCcbsLog(const std::string& path, const Problem& problem, const Plan& p
 /// problem (sections' positions resolved to vertices: cells on grids, the vertex at those
 /// coordinates on roadmaps).
 struct CcbsLog {
-  double time = 0, flowtime = 0, makespan = 0;
-  std::vector<double> durations;  // per agent, the path's duration attribute
-  Plan plan;
+  double time = 0;      ///< the summary's runtime in seconds
+  double flowtime = 0;  ///< the summary's sum of path durations
+  double makespan = 0;  ///< the summary's largest path duration
+  std::vector<double> durations;  ///< per agent, the path's duration attribute
+  Plan plan;                      ///< the paths on the problem's vertices
 };
+/// Reads a log of `problem`; throws InputError.
 CcbsLog readCcbsLog(const std::string& path, const Problem& problem);
 
 }  // namespace mapf

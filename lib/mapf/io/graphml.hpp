@@ -24,13 +24,15 @@
 
 namespace mapf {
 
+/// Where a roadmap's edge weights come from.
 enum class EdgeWeights {
-  FromFile,   // the file's weight where given, the Euclidean length elsewhere
-  Euclidean,  // always the Euclidean length (the file's weights are still checked)
+  FromFile,   ///< the file's weight where given, the Euclidean length elsewhere
+  Euclidean,  ///< always the Euclidean length (the file's weights are still checked)
 };
 
-/// Throws InputError (file:line) on malformed files.
+/// Reads a roadmap with the file's weights. Throws InputError (file:line) on malformed files.
 Graph readGraphMl(const std::string& path);
+/// Reads a roadmap with the weights chosen. Throws InputError (file:line) on malformed files.
 Graph readGraphMl(const std::string& path, EdgeWeights weights);
 /// Writes a GraphML readable by mapf, OMPL tools and Continuous-CBS: nodes n0.. in vertex
 /// order with a "coords" key, every directed edge (so undirected ones appear both ways)

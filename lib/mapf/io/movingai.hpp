@@ -14,12 +14,16 @@ GridMap readMovingAiMap(const std::string& path);
 
 /// One row of a .scen file; x = column, y = row, 0-based.
 struct ScenarioTask {
-  int bucket = 0;
-  std::string mapName;
-  int width = 0, height = 0;
-  int startX = 0, startY = 0, goalX = 0, goalY = 0;
-  double optimalLength = 0;
-  int line = 0;  // line in the .scen file, for messages
+  int bucket = 0;            ///< the row's bucket (first column)
+  std::string mapName;       ///< the map file named in the row
+  int width = 0;             ///< the map's width named in the row
+  int height = 0;            ///< the map's height named in the row
+  int startX = 0;            ///< start column
+  int startY = 0;            ///< start row
+  int goalX = 0;             ///< goal column
+  int goalY = 0;             ///< goal row
+  double optimalLength = 0;  ///< the single-agent optimal path length given in the file
+  int line = 0;              ///< line in the .scen file, for messages
 };
 
 /// Reads a "version 1" .scen file (tab- or space-separated). Throws InputError.

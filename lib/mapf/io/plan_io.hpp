@@ -34,6 +34,7 @@ Plan readPlan(const std::string& path, const Problem& problem);
 /// "v" on roadmaps; integral times as integers, others at round-trip precision.
 /// Throws std::invalid_argument when the plan does not fit the problem.
 void writeJsonPlan(const std::string& path, const Problem& problem, const Plan& plan);
+/// The text writeJsonPlan() writes.
 std::string jsonPlanText(const Problem& problem, const Plan& plan);
 
 /// Writes the LaCAM text format (grids and discrete plans only); header keys are

@@ -30,16 +30,18 @@ struct ShapeSpecError : std::invalid_argument {
 /// The parsed members of a shape description (all optional; shapeSpec checks which ones
 /// the type needs and rejects the others).
 struct ShapeParams {
-  std::optional<double> radius, length, yaw;
-  std::vector<double> size;                  // [w, h] or [w, h, d]
-  std::vector<std::vector<double>> points;  // [[x, y], ...] or [[x, y, z], ...]
+  std::optional<double> radius;  ///< disc, sphere, capsule
+  std::optional<double> length;  ///< capsule
+  std::optional<double> yaw;     ///< box (radians)
+  std::vector<double> size;                  ///< box: [w, h] or [w, h, d]
+  std::vector<std::vector<double>> points;  ///< polygon, mesh: [[x, y], ...] or [[x, y, z], ...]
 };
 
 /// A checked shape description.
 struct ShapeSpec {
-  std::string type;   // disc, box, polygon, sphere, capsule, mesh
-  ShapeParams params;
-  int dimension = 2;  // 2 (disc, box [w, h], polygon) or 3
+  std::string type;   ///< disc, box, polygon, sphere, capsule, mesh
+  ShapeParams params;  ///< the members, checked
+  int dimension = 2;  ///< 2 (disc, box [w, h], polygon) or 3
   /// The largest distance of a point of the shape from the reference point.
   double boundingRadius = 0;
   /// The compact form with every number printed exactly (as geometry's Shape::describe):

@@ -7,40 +7,58 @@
 
 namespace mapf {
 
+/// A vertex of a Graph: 0..numVertices()-1.
 using VertexId = int;
+/// No vertex (not found, not set).
 constexpr VertexId kNoVertex = -1;
 
+/// A position in the plane (z = 0) or in space.
 struct Point {
-  double x = 0, y = 0, z = 0;
+  double x = 0;  ///< first coordinate
+  double y = 0;  ///< second coordinate
+  double z = 0;  ///< third coordinate (0 in 2D)
 };
 
+/// A directed edge as stored in its tail's adjacency list.
 struct Edge {
-  VertexId to;
-  double weight;  // Euclidean length unless the file says otherwise
+  VertexId to;    ///< the head vertex
+  double weight;  ///< the move's cost: the Euclidean length unless the file says otherwise
 };
 
+/// The paper's graph G = (V, E): vertices with coordinates, directed weighted edges.
 class Graph {
  public:
+  /// An empty graph in 2 or 3 dimensions.
   explicit Graph(int dimension = 2) : dimension_(dimension) {}
 
+  /// Adds a vertex at p and returns its id (the next one).
   VertexId addVertex(const Point& p);
   /// Adds the directed edge from -> to; a second call for the same pair is ignored.
   void addEdge(VertexId from, VertexId to, double weight);
   /// Adds from -> to with weight = Euclidean distance of the two vertices.
   void addEdge(VertexId from, VertexId to);
 
+  /// The number of vertices.
   int numVertices() const { return static_cast<int>(positions_.size()); }
-  int numEdges() const { return numEdges_; }  // directed edges
+  /// The number of directed edges (an undirected edge counts twice).
+  int numEdges() const { return numEdges_; }
+  /// 2 or 3.
   int dimension() const { return dimension_; }
-  void setDimension(int d) { dimension_ = d; }
+  void setDimension(int d) { dimension_ = d; }  ///< sets the dimension (2 or 3)
 
+  /// The coordinates of vertex v.
   const Point& position(VertexId v) const { return positions_[v]; }
+  /// The edges out of v.
   const std::vector<Edge>& neighbors(VertexId v) const { return out_[v]; }
+  /// Whether the directed edge from -> to exists.
   bool hasEdge(VertexId from, VertexId to) const { return edgeWeight(from, to).has_value(); }
+  /// The weight of the edge from -> to, nullopt when there is none.
   std::optional<double> edgeWeight(VertexId from, VertexId to) const;
+  /// Whether v is a vertex of this graph.
   bool valid(VertexId v) const { return v >= 0 && v < numVertices(); }
 
-  double distance(VertexId a, VertexId b) const;  // Euclidean, between coordinates
+  /// The Euclidean distance between the coordinates of a and b.
+  double distance(VertexId a, VertexId b) const;
 
  private:
   int dimension_;

@@ -7,22 +7,29 @@
 
 namespace mapf {
 
+/// A grid map of passable and blocked cells (a MovingAI .map).
 class GridMap {
  public:
   GridMap() = default;
+  /// A width x height map with every cell passable.
   GridMap(int width, int height) : width_(width), height_(height), blocked_(width * height, 0) {}
 
-  int width() const { return width_; }
-  int height() const { return height_; }
+  int width() const { return width_; }    ///< columns
+  int height() const { return height_; }  ///< rows
+  /// Whether (x, y) is a cell of the map.
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+  /// Whether (x, y) is blocked; cells outside the map are blocked.
   bool blocked(int x, int y) const { return !inside(x, y) || blocked_[y * width_ + x]; }
+  /// Whether (x, y) is inside the map and not blocked.
   bool passable(int x, int y) const { return !blocked(x, y); }
+  /// Blocks or frees the cell (x, y), which must be inside the map.
   void setBlocked(int x, int y, bool b) { blocked_[y * width_ + x] = b ? 1 : 0; }
+  /// The number of passable cells.
   int numPassable() const;
 
   /// Name the map was read from (for messages and benchmark tables); may be empty.
   const std::string& name() const { return name_; }
-  void setName(std::string n) { name_ = std::move(n); }
+  void setName(std::string n) { name_ = std::move(n); }  ///< sets name()
 
  private:
   int width_ = 0, height_ = 0;

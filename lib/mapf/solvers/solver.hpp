@@ -15,23 +15,32 @@
 
 namespace mapf {
 
-enum class SolveStatus { Solved, Timeout, Infeasible, Error };
+/// How a solver's run ended.
+enum class SolveStatus {
+  Solved,      ///< a plan was found
+  Timeout,     ///< the time limit (or a cancellation) stopped the search
+  Infeasible,  ///< the solver proved that no plan exists
+  Error,       ///< the solver refused the problem or failed; SolveResult::message says why
+};
+/// "solved", "timeout", "infeasible", "error".
 const char* statusName(SolveStatus s);
 
+/// Search effort of one run.
 struct SolveStats {
-  long long expanded = 0;   // high-level nodes expanded (low-level for single-level solvers)
-  long long generated = 0;  // high-level nodes generated
-  long long lowLevelExpanded = 0;
-  long long lowLevelSearches = 0;
-  double runtimeSeconds = 0;
+  long long expanded = 0;   ///< high-level nodes expanded (low-level for single-level solvers)
+  long long generated = 0;  ///< high-level nodes generated
+  long long lowLevelExpanded = 0;  ///< low-level (single-agent) search nodes expanded
+  long long lowLevelSearches = 0;  ///< low-level searches run
+  double runtimeSeconds = 0;       ///< wall-clock time of the run
 };
 
+/// What a solver returns.
 struct SolveResult {
-  SolveStatus status = SolveStatus::Error;
-  Plan plan;            // set when status == Solved
-  PlanCosts costs;      // of `plan`, as the solver computed them
-  SolveStats stats;
-  std::string message;  // why, when not solved (refused rules, unreachable target, ...)
+  SolveStatus status = SolveStatus::Error;  ///< how the run ended
+  Plan plan;            ///< set when status == Solved
+  PlanCosts costs;      ///< of `plan`, as the solver computed them
+  SolveStats stats;     ///< search effort
+  std::string message;  ///< why, when not solved (refused rules, unreachable target, ...)
 };
 
 /// The result of a solver that refuses the problem (status Error) with this message.
@@ -43,28 +52,37 @@ inline SolveResult refusal(std::string message) {
 
 /// A named parameter a solver declares: name, default, a one-line description.
 struct ParamSpec {
-  std::string name;
-  std::string defaultValue;
-  std::string description;
+  std::string name;          ///< as in --param NAME=VALUE
+  std::string defaultValue;  ///< as text ("on", "2")
+  std::string description;   ///< one line
 };
 
+/// A MAPF solver. Make one by name (mapf::makeSolver) or call mapf::solve.
 class Solver {
  public:
   virtual ~Solver() = default;
+  /// The name it is registered under ("cbs", "ccbs", ...).
   virtual std::string name() const = 0;
+  /// One line for listings.
   virtual std::string description() const = 0;
   /// Whether this solver returns optimal plans for the problem's objective.
   virtual bool optimal() const = 0;
+  /// Solves `problem`, stopping when `deadline` expires (status Timeout).
   virtual SolveResult solve(const Problem& problem, const Deadline& deadline) = 0;
 
+  /// The parameters it declares, with their defaults.
   const std::vector<ParamSpec>& params() const { return specs_; }
   /// Sets a declared parameter; throws std::invalid_argument for unknown names or values.
   void setParam(const std::string& name, const std::string& value);
+  /// A parameter's current value as text; throws std::invalid_argument for unknown names.
   std::string param(const std::string& name) const;
 
  protected:
+  /// Declares a parameter (in the constructor of a solver).
   void declareParam(std::string name, std::string defaultValue, std::string description);
+  /// A parameter read as on/off.
   bool boolParam(const std::string& name) const;
+  /// A parameter read as a number.
   double doubleParam(const std::string& name) const;
 
  private:
@@ -72,11 +90,15 @@ class Solver {
   std::map<std::string, std::string> values_;
 };
 
+/// Makes a new solver with default parameters.
 using SolverFactory = std::function<std::unique_ptr<Solver>()>;
 
 /// The registry: every solver registers itself once (see registerBuiltinSolvers).
 void registerSolver(const std::string& name, SolverFactory factory);
-std::unique_ptr<Solver> makeSolver(const std::string& name);  // null when unknown
+/// A new solver with default parameters, null when `name` is not registered (mapf::solve and
+/// mapf::makeSolver(name, params) register the built-in solvers first).
+std::unique_ptr<Solver> makeSolver(const std::string& name);
+/// The registered names.
 std::vector<std::string> solverNames();
 
 }  // namespace mapf

@@ -7,9 +7,10 @@
 
 namespace mapf {
 
+/// When a search must stop: a wall-clock time limit and an optional cancellation flag.
 class Deadline {
  public:
-  using Clock = std::chrono::steady_clock;
+  using Clock = std::chrono::steady_clock;  ///< monotonic wall clock
 
   /// A deadline `seconds` from now; a non-positive or infinite limit never expires.
   static Deadline in(double seconds, const std::atomic<bool>* cancel = nullptr) {
@@ -23,15 +24,19 @@ class Deadline {
     d.cancel_ = cancel;
     return d;
   }
+  /// A deadline that never expires.
   static Deadline never() { return in(0); }
 
+  /// Whether the time is up or the cancellation flag is set.
   bool expired() const {
     if (cancel_ && cancel_->load(std::memory_order_relaxed)) return true;
     return end_ != Clock::time_point::max() && Clock::now() >= end_;
   }
+  /// Seconds since the deadline was made.
   double elapsedSeconds() const {
     return std::chrono::duration<double>(Clock::now() - start_).count();
   }
+  /// Seconds left (negative once expired; infinite without a limit).
   double remainingSeconds() const {
     if (end_ == Clock::time_point::max()) return std::numeric_limits<double>::infinity();
     return std::chrono::duration<double>(end_ - Clock::now()).count();

@@ -6,13 +6,16 @@
 
 namespace mapf {
 
+/// Malformed or inconsistent input; what() is "FILE:LINE: what is wrong" ("FILE: ..." when
+/// no line applies).
 class InputError : public std::runtime_error {
  public:
+  /// An error at `line` of `file` (0: the whole file).
   InputError(std::string file, int line, const std::string& what)
       : std::runtime_error(format(file, line, what)), file_(std::move(file)), line_(line) {}
 
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }  // 1-based; 0 when the whole file is meant
+  const std::string& file() const { return file_; }  ///< the file named in the message
+  int line() const { return line_; }  ///< 1-based; 0 when the whole file is meant
 
  private:
   static std::string format(const std::string& file, int line, const std::string& what) {

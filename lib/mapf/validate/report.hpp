@@ -12,25 +12,30 @@ namespace mapf {
 /// For vertex/edge conflicts t is the step at which they meet (edge: the step they arrive);
 /// for following/cycle/swapping, t is the step at which the moves end (t-1 -> t).
 struct ConflictReport {
-  ConflictKind kind;
-  std::vector<int> agents;
-  int t = 0;
+  ConflictKind kind;        ///< which of the paper's conflicts
+  std::vector<int> agents;  ///< the agents involved (two; more for a cycle)
+  int t = 0;                ///< the time step (see above)
 };
 
 /// A collision of a continuous plan between two agents over [tEnter, tExit].
 /// kind: "vertex-vertex" (both waiting), "edge-vertex" (one moving), "edge-edge" (both moving).
 struct CollisionReport {
-  std::string kind;
-  std::vector<int> agents;
-  double tEnter = 0, tExit = 0;
+  std::string kind;             ///< "vertex-vertex", "edge-vertex" or "edge-edge"
+  std::vector<int> agents;      ///< the two agents
+  double tEnter = 0;            ///< when they start overlapping
+  double tExit = 0;             ///< when they stop overlapping
 };
 
+/// The verdict of mapf::validate on a plan.
 struct ValidationReport {
-  bool valid = true;
-  std::vector<std::string> errors;  // "agent 3: path does not start at its source (2, 5)"
-  std::vector<ConflictReport> conflicts;
-  std::vector<CollisionReport> collisions;
-  double soc = 0, makespan = 0, fuel = 0;
+  bool valid = true;  ///< no errors, no forbidden conflicts, no collisions
+  /// Path errors: "agent 3: path does not start at its source (2, 5)"
+  std::vector<std::string> errors;
+  std::vector<ConflictReport> conflicts;    ///< forbidden conflicts (discrete plans)
+  std::vector<CollisionReport> collisions;  ///< collisions (continuous plans, shaped agents)
+  double soc = 0;       ///< the plan's sum of costs (as PlanCosts)
+  double makespan = 0;  ///< the plan's makespan
+  double fuel = 0;      ///< the plan's fuel
 };
 
 }  // namespace mapf

@@ -34,29 +34,40 @@
 
 namespace mapf::roadmaps {
 
-enum class RoadmapPlanner { Prm, PrmStar, LazyPrm, Spars2 };
-/// "prm", "prmstar", "lazyprm", "spars2"; nullopt-like false when unknown.
+/// The OMPL planner that builds the roadmap.
+enum class RoadmapPlanner {
+  Prm,      ///< "prm": ompl::geometric::PRM
+  PrmStar,  ///< "prmstar": ompl::geometric::PRMstar
+  LazyPrm,  ///< "lazyprm": ompl::geometric::LazyPRM (edges checked afterwards)
+  Spars2,   ///< "spars2": ompl::geometric::SPARStwo (a sparse roadmap)
+};
+/// Sets `out` from "prm", "prmstar", "lazyprm", "spars2"; false (out unchanged) when unknown.
 bool parseRoadmapPlanner(const std::string& name, RoadmapPlanner& out);
+/// The name parseRoadmapPlanner() reads.
 const char* plannerName(RoadmapPlanner p);
 
+/// How buildRoadmap() builds (`mapf roadmap build` flags: --planner, --vertices, --time,
+/// --seed, --neighbors).
 struct RoadmapOptions {
-  RoadmapPlanner planner = RoadmapPlanner::Prm;
-  int vertices = 200;        // planner vertices to build (when timeSeconds == 0)
-  double timeSeconds = 0;    // > 0: build for this long instead of to a vertex count
-  unsigned seed = 1;         // OMPL's seed (0 is not allowed by OMPL; taken as 1)
-  int terminalNeighbors = 10;
-  double maxSeconds = 60;    // safety stop when building to a vertex count
+  RoadmapPlanner planner = RoadmapPlanner::Prm;  ///< the OMPL planner
+  int vertices = 200;        ///< planner vertices to build (when timeSeconds == 0)
+  double timeSeconds = 0;    ///< > 0: build for this long instead of to a vertex count
+  unsigned seed = 1;         ///< OMPL's seed (0 is not allowed by OMPL; taken as 1)
+  int terminalNeighbors = 10;  ///< nearest visible vertices each start and goal is joined to
+  double maxSeconds = 60;    ///< safety stop when building to a vertex count
 };
 
+/// A roadmap built for a scene, with what the build did.
 struct RoadmapBuild {
-  Graph graph{2};
-  std::vector<VertexId> starts, goals;  // per agent
-  std::vector<int> unreachable;         // agents whose goal is not reachable from the start
-  int plannerVertices = 0;              // vertices the planner made (before terminals)
-  int droppedEdges = 0;                 // LazyPRM edges found invalid and dropped
-  double seconds = 0;                   // construction time, terminals included
-  bool stoppedByTime = false;           // maxSeconds stopped a vertex-count build
-  double radius = 0;                    // the disc the roadmap is valid for
+  Graph graph{2};                ///< the roadmap; edge weights are Euclidean lengths
+  std::vector<VertexId> starts;  ///< per agent, its start vertex
+  std::vector<VertexId> goals;   ///< per agent, its goal vertex
+  std::vector<int> unreachable;  ///< agents whose goal is not reachable from the start
+  int plannerVertices = 0;       ///< vertices the planner made (before terminals)
+  int droppedEdges = 0;          ///< LazyPRM edges found invalid and dropped
+  double seconds = 0;            ///< construction time, terminals included
+  bool stoppedByTime = false;    ///< maxSeconds stopped a vertex-count build
+  double radius = 0;             ///< radius of the disc (sphere) the roadmap is free for
 };
 
 /// Builds the roadmap. Throws InputError(scene file, agent line) when an agent's start or

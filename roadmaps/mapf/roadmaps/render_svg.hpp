@@ -20,16 +20,17 @@
 
 namespace mapf::roadmaps {
 
+/// What renderSvg() draws; the pointers are not owned and may be null where optional.
 struct RenderInput {
-  const Scene* scene = nullptr;   // either a scene
-  const GridMap* map = nullptr;   // or a grid map
-  const Graph* roadmap = nullptr; // edges to draw (optional)
-  const Plan* plan = nullptr;     // optional; its vertices are `planGraph`'s
-  const Graph* planGraph = nullptr;
+  const Scene* scene = nullptr;   ///< either a scene
+  const GridMap* map = nullptr;   ///< or a grid map
+  const Graph* roadmap = nullptr; ///< edges to draw (optional)
+  const Plan* plan = nullptr;     ///< optional; its vertices are `planGraph`'s
+  const Graph* planGraph = nullptr;  ///< the graph of the plan's vertices
   /// The agents' shapes (scenes), else discs of these radii (grid maps; 0 draws a small dot).
   std::vector<double> radii;
-  bool animate = false;
-  std::string title;
+  bool animate = false;  ///< add the agents moving along the plan (SMIL)
+  std::string title;     ///< a caption (optional)
 };
 
 /// The SVG document. Throws std::invalid_argument when neither scene nor map is given or the

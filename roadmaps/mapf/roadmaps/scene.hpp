@@ -32,28 +32,32 @@
 
 namespace mapf::roadmaps {
 
+/// A static convex obstacle.
 struct SceneObstacle {
-  std::string type;        // "box", "circle", "polygon", "sphere", "mesh" as in the file
-  geometry::Shape shape;   // relative to `at`
-  Point at;                // the reference point (box/circle/sphere centre, polygon centroid)
-  int line = 0;            // line of the obstacle in the scene file
+  std::string type;        ///< "box", "circle", "polygon", "sphere", "mesh" as in the file
+  geometry::Shape shape;   ///< relative to `at`
+  Point at;                ///< the reference point (box/circle/sphere centre, polygon centroid)
+  int line = 0;            ///< line of the obstacle in the scene file
 };
 
+/// An agent of a scene: where it starts and must go, its shape and speed.
 struct SceneAgent {
-  Point start, goal;
-  geometry::Shape shape;
-  double speed = 1;
-  int line = 0;
+  Point start;            ///< its start position (the reference point of its shape)
+  Point goal;             ///< its goal position
+  geometry::Shape shape;  ///< its shape, which translates without rotating
+  double speed = 1;       ///< distance per unit time
+  int line = 0;           ///< line of the agent in the scene file
 };
 
+/// A geometric scene: the workspace, its obstacles and the agents.
 struct Scene {
-  std::string file;  // path it was read from (for messages)
-  int dimension = 2;
-  std::array<std::array<double, 2>, 3> bounds{};  // [axis][min, max]; z is [0, 0] in 2D
-  std::vector<SceneObstacle> obstacles;
-  std::vector<SceneAgent> agents;
+  std::string file;  ///< path it was read from (for messages)
+  int dimension = 2;  ///< 2 or 3
+  std::array<std::array<double, 2>, 3> bounds{};  ///< [axis][min, max]; z is [0, 0] in 2D
+  std::vector<SceneObstacle> obstacles;  ///< static, convex
+  std::vector<SceneAgent> agents;        ///< agent i becomes the problem's agent i
 
-  int numAgents() const { return static_cast<int>(agents.size()); }
+  int numAgents() const { return static_cast<int>(agents.size()); }  ///< agents.size()
   /// The largest bounding radius of the agents' shapes.
   double maxBoundingRadius() const;
 };

@@ -1,9 +1,9 @@
 #pragma once
 // A MAPF problem from a scene and a roadmap built for it: each agent's start and goal are the
 // roadmap vertices at those coordinates (the builder adds them), its radius is its shape's
-// bounding radius (exact for disc and sphere agents; other shapes are planned as their
-// bounding disc), its speed the scene's. CCBS uses x and y only: in 3D scenes the agents are
-// kept apart as vertical cylinders of that radius (conservative).
+// bounding radius and its speed the scene's. Disc and sphere agents are exact as that radius;
+// every other shape is also given as Agent::shape (Shape::describe), which CCBS plans and the
+// validator checks exactly once mapf::geometry::registerShapedAgents() has run.
 #include <memory>
 
 #include <mapf/model/problem.hpp>
@@ -11,6 +11,7 @@
 
 namespace mapf::roadmaps {
 
+/// The scene's agents on `roadmap` (built for this scene), with the default Rules.
 /// Throws InputError(scene file, agent line) when the roadmap has no vertex at an agent's
 /// start or goal, or its dimension differs from the scene's.
 Problem makeSceneProblem(const Scene& scene, std::shared_ptr<const Graph> roadmap);
