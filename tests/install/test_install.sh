@@ -50,7 +50,10 @@ done
 [ -x "$prefix/bin/mapf" ] || fail "not installed: bin/mapf"
 logged tool "$prefix/bin/mapf" solve --help
 
-cmake_args=(-DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx")
+# Warnings are errors in the examples (documentation must compile cleanly).
+warnings=(-Wall -Wextra -Wpedantic -Werror)
+cmake_args=(-DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx"
+            -DCMAKE_CXX_FLAGS="${warnings[*]}")
 [ -n "$launcher" ] && cmake_args+=(-DCMAKE_CXX_COMPILER_LAUNCHER="$launcher")
 
 # 2. The package's targets and their dependencies.
@@ -84,7 +87,7 @@ status=0
 flags=$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs mapf-core) ||
   fail "pkg-config --cflags --libs mapf-core failed"
 # shellcheck disable=SC2086  # the flags are words
-logged pkg-config-build "$cxx" -std=c++17 -DMAPF_EXAMPLES_DATA="\"$src/data\"" \
+logged pkg-config-build "$cxx" -std=c++17 "${warnings[@]}" -DMAPF_EXAMPLES_DATA="\"$src/data\"" \
   "$src/examples/cpp/grid.cpp" $flags -o "$work/grid-pkg-config"
 expect_success grid-pkg-config '^status solved agents 20 soc [0-9.]+ makespan [0-9.]+ valid yes$' \
   "$work/grid-pkg-config"
