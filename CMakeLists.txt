@@ -121,7 +121,7 @@ if(MAPF_BUILD_TESTS)
            COMMAND ${CMAKE_SOURCE_DIR}/tests/docs/check_doc_code.sh ${CMAKE_SOURCE_DIR})
   set_tests_properties(docs.library_code_is_the_examples PROPERTIES LABELS docs)
   # Installs this build into <build>/test-install, builds examples/cpp against it with
-  # find_package(mapf) and a one-file program with pkg-config, and runs them.
+  # find_package(mapf) and examples/cpp/grid.cpp with pkg-config alone, and runs them.
   if(TARGET mapf_roadmaps)
     add_test(NAME install.package_builds_and_runs_the_examples
              COMMAND ${CMAKE_SOURCE_DIR}/tests/install/test_install.sh
@@ -155,8 +155,9 @@ install(TARGETS mapf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 include(CMakePackageConfigHelpers)
 set(MAPF_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mapf)
 # A static mapf_core lists even a PRIVATE nlohmann_json in its link interface
-# ($<LINK_ONLY:...>), so the package must find it whenever the build linked it.
-if(TARGET nlohmann_json::nlohmann_json)
+# ($<LINK_ONLY:...>), so the package must find it whenever mapf_core links it.
+get_target_property(MAPF_CORE_LINKS mapf_core LINK_LIBRARIES)
+if(MAPF_CORE_LINKS MATCHES "nlohmann_json")
   set(MAPF_CORE_USES_NLOHMANN_JSON TRUE)
 else()
   set(MAPF_CORE_USES_NLOHMANN_JSON FALSE)
