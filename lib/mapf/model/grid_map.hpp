@@ -10,23 +10,30 @@
 
 namespace mapf {
 
+/// A grid map of passable and blocked cells (a MovingAI .map).
 class GridMap {
  public:
   GridMap() = default;
-  /// Throws std::invalid_argument unless 0 <= width, height and width * height fits a vertex id.
+  /// A width x height map with every cell passable. Throws std::invalid_argument unless
+  /// 0 <= width, height and width * height fits a vertex id.
   GridMap(int width, int height) : width_(width), height_(height), blocked_(cellCount(width, height), 0) {}
 
-  int width() const { return width_; }
-  int height() const { return height_; }
+  int width() const { return width_; }    ///< columns
+  int height() const { return height_; }  ///< rows
+  /// Whether (x, y) is a cell of the map.
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+  /// Whether (x, y) is blocked; cells outside the map are blocked.
   bool blocked(int x, int y) const { return !inside(x, y) || blocked_[index(x, y)]; }
+  /// Whether (x, y) is inside the map and not blocked.
   bool passable(int x, int y) const { return !blocked(x, y); }
+  /// Blocks or frees the cell (x, y), which must be inside the map.
   void setBlocked(int x, int y, bool b) { blocked_[index(x, y)] = b ? 1 : 0; }
+  /// The number of passable cells.
   int numPassable() const;
 
   /// Name the map was read from (for messages and benchmark tables); may be empty.
   const std::string& name() const { return name_; }
-  void setName(std::string n) { name_ = std::move(n); }
+  void setName(std::string n) { name_ = std::move(n); }  ///< sets name()
 
  private:
   static std::size_t cellCount(int width, int height) {
