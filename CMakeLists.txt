@@ -4,14 +4,13 @@ project(mapf VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-# The static libraries also link into the Python module (python/), a shared object.
-set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
 option(MAPF_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(MAPF_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MAPF_SANITIZE "Build with AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer (CI)" OFF)
 
 include(GNUInstallDirs)
 # The static libraries also go into shared objects (the Python extension module).
@@ -21,6 +20,11 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 if(MAPF_WERROR)
   add_compile_options(-Werror)
+endif()
+# Any report of undefined behaviour ends the process, so a test that triggers one fails.
+if(MAPF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # lib/: the model, file formats, validation and the discrete and continuous solvers.
@@ -124,7 +128,8 @@ if(MAPF_BUILD_TESTS)
   set_tests_properties(docs.library_code_is_the_examples PROPERTIES LABELS docs)
   # Installs this build into <build>/test-install, builds examples/cpp against it with
   # find_package(mapf) and examples/cpp/grid.cpp with pkg-config alone, and runs them.
-  if(TARGET mapf_roadmaps)
+  # (Not in a sanitizer build: the examples would need its runtime flags.)
+  if(TARGET mapf_roadmaps AND NOT MAPF_SANITIZE)
     add_test(NAME install.package_builds_and_runs_the_examples
              COMMAND ${CMAKE_SOURCE_DIR}/tests/install/test_install.sh
                      ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_CXX_COMPILER}
