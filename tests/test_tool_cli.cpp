@@ -11,8 +11,9 @@ using mapf::testing::runTool;
 
 namespace {
 
-const std::string kMap = "../shared/data/movingai/maps/random-32-32-10.map";
-const std::string kScen = "../shared/data/movingai/scen-random/random-32-32-10-random-1.scen";
+// Relative to the repository root, where runTool runs the command.
+const std::string kMap = "data/benchmarks/movingai/maps/random-32-32-10.map";
+const std::string kScen = "data/benchmarks/movingai/scen-random/random-32-32-10-random-1.scen";
 
 std::string tempPath(const std::string& name) { return ::testing::TempDir() + name; }
 

@@ -36,8 +36,8 @@ TEST(ToolSceneOverrides, ValidateChecksObstaclesWithTheOverridingShape) {
 }
 
 TEST(ToolSceneOverrides, SolveRefusesShapesTheSceneRoadmapWasNotBuiltFor) {
-  for (const std::string& o : {"--shape disc:0.6", "--radius 0.6"}) {
-    const auto r = runTool("solve --scene " + kScene + " -s ccbs " + o, "ov_refuse");
+  for (const char* o : {"--shape disc:0.6", "--radius 0.6"}) {
+    const auto r = runTool("solve --scene " + kScene + " -s ccbs " + std::string(o), "ov_refuse");
     EXPECT_EQ(r.exitCode, 2) << o << r.out << r.err;
     EXPECT_NE(r.err.find("do not apply to --scene"), std::string::npos) << r.err;
   }
