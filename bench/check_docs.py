@@ -1,6 +1,6 @@
 """The examples of the user documents against the tool: see bench/check-docs.sh for the rules.
 
-Usage (through bench/check-docs.sh): check_docs.py ROOT MAPF [--list] [--slow] [FILE.md ...]
+Usage (through bench/check-docs.sh): check_docs.py ROOT MAPF [--list] [--slow] [--show] [FILE.md ...]
 """
 import functools
 import glob
@@ -16,9 +16,10 @@ OUTPUT_FENCES = {"text", "json"}
 MARKER = re.compile(r"^<!--\s*(check|no-check)\b(.*?)-->\s*$")
 TIMEOUT_S = {"normal": 300, "slow": 4 * 3600}
 
-# A time in the output: a number followed by " s", or the value of "runtime_s".
+# A time in the output: a number followed by " s", the value of "runtime_s", a plan's comp_time=.
 NUMBER = r"[-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?"
-TIME = re.compile(r"(?<![\w.])" + NUMBER + r"(?= s(?!\w))|(?<=\"runtime_s\": )" + NUMBER)
+TIME = re.compile(r"(?<![\w.])" + NUMBER + r"(?= s(?!\w))|(?<=\"runtime_s\": )" + NUMBER
+                  + r"|(?<=^comp_time=)" + NUMBER)
 
 
 class Example:
@@ -269,7 +270,7 @@ def sandbox(root, mapf):
     return tmp, env
 
 
-def run(example, options, tmp, env):
+def run(example, options, tmp, env, show):
     """None when the example ran as its document says, else a message."""
     if re.search(r"\.\./shared|MAPF_DATA", example.script):
         return "%s: a checked example must not read ../shared or MAPF_DATA" % example.where()
@@ -282,6 +283,10 @@ def run(example, options, tmp, env):
     except subprocess.TimeoutExpired:
         return "%s: still running after %d s" % (example.where(), limit)
     output = done.stdout.decode("utf-8", "replace").split("\n")
+    if show:
+        print("      %s printed (exit status %d):" % (example.where(), done.returncode))
+        for l in trim(list(enumerate(output))):
+            print("        " + l[1])
     if done.returncode != options["exit"]:
         tail = "; ".join(l for l in output if l.strip())[-300:]
         return "%s: exit status %d, the document expects %d (output: %s)" % (
@@ -298,7 +303,8 @@ def main(argv):
     root, mapf, args = argv[1], argv[2], argv[3:]
     listing = "--list" in args
     slow = "--slow" in args
-    docs = [a for a in args if a not in ("--list", "--slow")]
+    show = "--show" in args
+    docs = [a for a in args if a not in ("--list", "--slow", "--show")]
     for a in docs:
         if a.startswith("-"):
             print("check-docs: unknown option %s" % a, file=sys.stderr)
@@ -340,7 +346,7 @@ def main(argv):
                 if tmp is None:
                     tmp, env = sandbox(root, mapf)
                 checked += 1
-                problem = run(example, options, tmp, env)
+                problem = run(example, options, tmp, env, show)
                 if problem:
                     print("FAIL  " + problem)
                     failures += 1
