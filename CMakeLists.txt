@@ -199,3 +199,12 @@ option(MAPF_PYTHON "Build the Python bindings" OFF)
 if(MAPF_PYTHON)
   add_subdirectory(python)
 endif()
+
+# The documents' examples: bench/check-docs.sh runs every example marked <!-- check --> in
+# README.md and docs/*.md with this build's mapf and compares its output with the document.
+if(MAPF_BUILD_TESTS)
+  add_test(NAME Docs.ExamplesPrintWhatTheDocumentsSay
+           COMMAND bash ${CMAKE_SOURCE_DIR}/bench/check-docs.sh)
+  set_tests_properties(Docs.ExamplesPrintWhatTheDocumentsSay PROPERTIES
+                       LABELS docs ENVIRONMENT "MAPF=$<TARGET_FILE:mapf>" TIMEOUT 900)
+endif()
