@@ -2,11 +2,13 @@
 # Runs the examples of the user documents and compares what they print with what the documents
 # say, so that the documents cannot drift from the tool.
 #
-# Usage: bench/check-docs.sh [--list] [--slow] [--show] [FILE.md ...]
+# Usage: bench/check-docs.sh [--list] [--slow] [--show] [FILE.md ...] | --self-test
 #   FILE.md   documents to check (default: README.md and docs/*.md)
 #   --list    print the examples that would be run, run nothing
 #   --slow    also run the examples marked `slow`
 #   --show    print what each example printed (to write a document's expected output)
+#   --self-test  run the checker on small documents whose outcome is known (a changed number
+#             must fail, a changed time must not)
 # Environment: MAPF, the mapf binary (default build/mapf).
 #
 # An example is a ```sh block preceded by a marker comment:

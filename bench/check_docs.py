@@ -1,6 +1,7 @@
 """The examples of the user documents against the tool: see bench/check-docs.sh for the rules.
 
 Usage (through bench/check-docs.sh): check_docs.py ROOT MAPF [--list] [--slow] [--show] [FILE.md ...]
+                                      check_docs.py ROOT MAPF --self-test
 """
 import functools
 import glob
@@ -299,8 +300,127 @@ def run(example, options, tmp, env, show):
     return compare_text(example, lines, output)
 
 
+# ---- the checker checked ------------------------------------------------------------------
+
+SELF_TEST = [
+    # (what, document, the example must pass)
+    ("a right output passes", """<!-- check -->
+```sh
+build/mapf solve --instance data/example.json
+```
+
+```text
+cbs: solved 20 agents on random-32-32-10.map: soc 474, makespan 53, fuel 473, 9.999 s, 7 nodes expanded
+```
+""", True),
+    ("a changed sum of costs fails", """<!-- check -->
+```sh
+build/mapf solve --instance data/example.json
+```
+
+```text
+cbs: solved 20 agents on random-32-32-10.map: soc 475, makespan 53, fuel 473, 0.001 s, 7 nodes expanded
+```
+""", False),
+    ("a changed node count fails", """<!-- check -->
+```sh
+build/mapf solve --instance data/example.json
+```
+
+```text
+cbs: solved 20 agents on random-32-32-10.map: soc 474, makespan 53, fuel 473, 0.001 s, 8 nodes expanded
+```
+""", False),
+    ("'...' stands for lines and text", """<!-- check -->
+```sh
+build/mapf solve --instance data/example.json --stats-json
+build/mapf solve --instance data/example.json --plan p.json
+```
+
+```text
+{"solved": true, "status": "solved", ..., "soc": 474, ...}
+...
+```
+""", True),
+    ("a missing line fails", """<!-- check -->
+```sh
+build/mapf solve --instance data/example.json --plan p.json
+```
+
+```text
+cbs: solved 20 agents on random-32-32-10.map: soc 474, makespan 53, fuel 473, 0.001 s, 7 nodes expanded
+```
+""", False),
+    ("a table with a changed count fails, times aside", """<!-- check -->
+```sh
+build/mapf bench --map data/maps/random-32-32-10.map --scen data/scen/random-32-32-10-random-1.scen \\
+    --solver cbs --time-limit 5 --max-agents 5 --out quick.csv
+```
+
+| map | size | problems | solved | min | max |
+|:----|:-----|---------:|-------:|----:|----:|
+| random-32-32-10 | 32x32 | 1 | 4 | 5 | 4 |
+""", False),
+    ("a table's time column is not compared", """<!-- check -->
+```sh
+printf '| case | solve s | status |\\n|---|---:|---|\\n| a | 0.5 | solved |\\n'
+```
+
+| case | solve s | status |
+|---|---:|---|
+| a | 29.9 | solved |
+""", True),
+    ("solved against timeout fails", """<!-- check -->
+```sh
+printf '| case | solve s | status |\\n|---|---:|---|\\n| a | 0.5 | solved |\\n'
+```
+
+| case | solve s | status |
+|---|---:|---|
+| a | 30.0 | timeout |
+""", False),
+    ("an unexpected exit status fails", """<!-- check -->
+```sh
+build/mapf solve --instance data/example.json --objective fuel
+```
+""", False),
+    ("the documented exit status passes", """<!-- check exit=1 -->
+```sh
+build/mapf solve --instance data/example.json --objective fuel
+```
+""", True),
+    ("a marker before no ```sh block fails", """<!-- check -->
+Some text.
+""", False),
+]
+
+
+def self_test(root, mapf):
+    """Runs the checker on small documents with known outcomes; 0 when each comes out right."""
+    wrong = 0
+    for what, text, passes in SELF_TEST:
+        tmp, env = sandbox(root, mapf)
+        try:
+            problems = []
+            for example in parse("self-test.md", text):
+                options = parse_options(example)
+                problem = example.problem or run(example, options, tmp, env, False)
+                if problem:
+                    problems.append(problem)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+        right = (not problems) == passes
+        wrong += not right
+        print("%s  %s%s" % ("ok  " if right else "FAIL", what,
+                            "" if passes else " (%s)" % "; ".join(problems)))
+    print("check-docs self-test: %d cases, %d wrong" % (len(SELF_TEST), wrong))
+    return 1 if wrong else 0
+
+
 def main(argv):
     root, mapf, args = argv[1], argv[2], argv[3:]
+    if args == ["--self-test"]:
+        return self_test(root, mapf)
     listing = "--list" in args
     slow = "--slow" in args
     show = "--show" in args
