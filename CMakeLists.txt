@@ -202,12 +202,17 @@ endif()
 
 # The documents' examples: bench/check-docs.sh runs every example marked <!-- check --> in
 # README.md and docs/*.md with this build's mapf and compares its output with the document;
-# its self-test shows that a changed number in a document fails.
+# its self-test shows that a changed number in a document fails. (The examples not in a
+# sanitizer build: some solve within a wall-clock limit that its slowdown could break.)
 if(MAPF_BUILD_TESTS)
-  add_test(NAME Docs.ExamplesPrintWhatTheDocumentsSay
-           COMMAND bash ${CMAKE_SOURCE_DIR}/bench/check-docs.sh)
   add_test(NAME Docs.CheckerFailsOnAChangedNumber
            COMMAND bash ${CMAKE_SOURCE_DIR}/bench/check-docs.sh --self-test)
-  set_tests_properties(Docs.ExamplesPrintWhatTheDocumentsSay Docs.CheckerFailsOnAChangedNumber
-                       PROPERTIES LABELS docs ENVIRONMENT "MAPF=$<TARGET_FILE:mapf>" TIMEOUT 900)
+  set_tests_properties(Docs.CheckerFailsOnAChangedNumber PROPERTIES
+                       LABELS docs ENVIRONMENT "MAPF=$<TARGET_FILE:mapf>" TIMEOUT 900)
+  if(NOT MAPF_SANITIZE)
+    add_test(NAME Docs.ExamplesPrintWhatTheDocumentsSay
+             COMMAND bash ${CMAKE_SOURCE_DIR}/bench/check-docs.sh)
+    set_tests_properties(Docs.ExamplesPrintWhatTheDocumentsSay PROPERTIES
+                         LABELS docs ENVIRONMENT "MAPF=$<TARGET_FILE:mapf>" TIMEOUT 900)
+  endif()
 endif()
