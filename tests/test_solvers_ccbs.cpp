@@ -9,6 +9,7 @@
 #include <mapf/io/ccbs_xml.hpp>
 #include <mapf/io/graphml.hpp>
 #include <mapf/io/grid_problem.hpp>
+#include <mapf/model/point_agents.hpp>
 #include <mapf/solvers/builtin_solvers.hpp>
 #include <mapf/solvers/ccbs.hpp>
 #include <mapf/solvers/solver.hpp>
@@ -123,8 +124,9 @@ TEST(SolversCcbs, CorridorSwapUsesBypass) {
   }
 }
 
-// Point agents (radius 0): the validator counts coincidence as a collision, so CCBS must
-// keep them apart (it treats them as discs of kPointAgentRadius for conflicts).
+// Point agents (radius 0): two points keep the headway kPointHeadway (model/point_agents.hpp):
+// they may be at one point only at times at least that far apart (more in
+// test_solvers_ccbs_points.cpp).
 TEST(SolversCcbs, PointAgentsCrossing) {
   Problem p = plusRoadmap(0, 0);
   // The independent shortest paths meet at the centre at t = 2: a collision for the validator.
@@ -136,9 +138,8 @@ TEST(SolversCcbs, PointAgentsCrossing) {
   EXPECT_FALSE(validateTimedPlan(p, naive).valid);
   SolveResult r = runCcbs(p);
   expectValid(p, r);
-  // One agent waits about 2 sqrt2 kPointAgentRadius.
-  EXPECT_GT(r.costs.soc, 8 + kPointAgentRadius);
-  EXPECT_NEAR(r.costs.soc, 8 + 2 * std::sqrt(2.0) * kPointAgentRadius, 1e-9);
+  // The crossing has no way round: one agent passes the centre kPointHeadway after the other.
+  EXPECT_NEAR(r.costs.soc, 8 + kPointHeadway, 1e-9);
 }
 
 TEST(SolversCcbs, PointAgentsCorridorSwap) {
@@ -153,15 +154,12 @@ TEST(SolversCcbs, PointAgentsCorridorSwap) {
     expectValid(p, r);
     EXPECT_NEAR(r.costs.soc, 2 + 2 * std::sqrt(2.0), 1e-9) << ds;
   }
-  // Two points: CCBS's lower bound rises by about the sum of the radii per split, so with
-  // 2 kPointAgentRadius it cannot prove within a second that the corridor is no use (a known
-  // limit, see ccbs.hpp); whatever it returns must still be valid.
+  // Two points: the same (each leaves its source long before the other arrives there).
   p.agents[1].radius = 0;
-  SolveResult r = runCcbs(p, 1);
-  if (r.status == SolveStatus::Solved) {
+  for (const char* ds : {"on", "off"}) {
+    SolveResult r = runCcbs(p, 30, {{"disjoint_splitting", ds}});
     expectValid(p, r);
-  } else {
-    EXPECT_EQ(r.status, SolveStatus::Timeout) << r.message;
+    EXPECT_NEAR(r.costs.soc, 2 + 2 * std::sqrt(2.0), 1e-9) << ds;
   }
   // A point against a disc on a grid: they may not share a cell centre either.
   Problem q = plusGrid(8, 0);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <mapf/model/grid.hpp>
+#include <mapf/model/point_agents.hpp>
 #include <mapf/model/problem.hpp>
 #include <mapf/validate/continuous_validator.hpp>
 
@@ -184,26 +185,75 @@ TEST(ContinuousValidator, BothWaitingIsVertexVertexAndKindIsTheKindAtEntry) {
   EXPECT_EQ(r.collisions[0].tEnter, 0);
 }
 
-TEST(ContinuousValidator, PointAgentsCollideOnlyWhenTheyCoincide) {
+// Point agents keep the headway kPointHeadway (model/point_agents.hpp): at any point they
+// share, their times there must be at least that far apart; exactly that far is valid.
+TEST(ContinuousValidator, PointAgentsKeepTheHeadwayAtAJunction) {
+  const double h = kPointHeadway;
   Problem p = gridProblem(emptyGrid(3, 3), {{0, 1}, {1, 0}}, {{2, 1}, {1, 2}}, {0, 0});
   Plan plan{{run(p, row(1, 0, 2), 0, 1), run(p, {{1, 0}, {1, 1}, {1, 2}}, 0, 1)}};
   ValidationReport r = validateTimedPlan(p, plan);
   ASSERT_EQ(r.collisions.size(), 1u);  // both at the junction at t = 1
   EXPECT_NEAR(r.collisions[0].tEnter, 1, kEps);
   EXPECT_NEAR(r.collisions[0].tExit, 1, kEps);
+  EXPECT_EQ(r.collisions[0].kind, "edge-edge");
 
-  plan.paths[1] = run(p, {{1, 0}, {1, 1}, {1, 2}}, 0.5, 1);  // half a second later
+  plan.paths[1] = run(p, {{1, 0}, {1, 1}, {1, 2}}, 0.5, 1);  // half the headway later
+  r = validateTimedPlan(p, plan);
+  ASSERT_EQ(r.collisions.size(), 1u);
+  EXPECT_NEAR(r.collisions[0].tEnter, 1, kEps);  // the two passages of the junction
+  EXPECT_NEAR(r.collisions[0].tExit, 1.5, kEps);
+
+  plan.paths[1] = run(p, {{1, 0}, {1, 1}, {1, 2}}, h - 1e-6, 1);  // just short of it
+  EXPECT_FALSE(validateTimedPlan(p, plan).valid);
+  plan.paths[1] = run(p, {{1, 0}, {1, 1}, {1, 2}}, h, 1);  // exactly the headway
   EXPECT_TRUE(validateTimedPlan(p, plan).valid);
+  plan.paths[1] = run(p, {{1, 0}, {1, 1}, {1, 2}}, h - 1e-10, 1);  // within the tolerance
+  EXPECT_TRUE(validateTimedPlan(p, plan).valid);
+}
 
-  // Swapping along one edge: they meet in its middle.
+TEST(ContinuousValidator, PointAgentsKeepTheHeadwayOnEdges) {
+  // Swapping along one edge: they meet in its middle, whatever the delay below one traversal
+  // plus the headway.
   Problem q = gridProblem(emptyGrid(2, 1), {{0, 0}, {1, 0}}, {{1, 0}, {0, 0}}, {0, 0});
   Plan swap{{run(q, row(0, 0, 1), 0, 1), run(q, row(0, 1, 0), 0, 1)}};
-  r = validateTimedPlan(q, swap);
+  ValidationReport r = validateTimedPlan(q, swap);
   ASSERT_EQ(r.collisions.size(), 1u);
   EXPECT_NEAR(r.collisions[0].tEnter, 0.5, kEps);
   EXPECT_EQ(r.collisions[0].kind, "edge-edge");
 
-  // Two point agents waiting on one vertex: for the whole time.
+  // Following along a row, agent 1 one cell behind agent 0 and starting `lead` after it
+  // (agent 0 starting -lead after agent 1 when lead < 0): at every point of the row they share
+  // their times differ by 1 + lead, so with h = 1 it is valid from lead = 0 on.
+  static_assert(kPointHeadway == 1, "the cases below are worked out for a headway of 1");
+  Problem f = gridProblem(emptyGrid(5, 1), {{1, 0}, {0, 0}}, {{4, 0}, {3, 0}}, {0, 0});
+  for (auto [lead, valid] : {std::pair{0.0, true}, {0.5, true}, {-0.5, false}, {-1e-6, false}}) {
+    Plan follow{{run(f, row(0, 1, 4), std::max(0.0, -lead), 1),
+                 run(f, row(0, 0, 3), std::max(0.0, lead), 1)}};
+    EXPECT_EQ(validateTimedPlan(f, follow).valid, valid) << lead;
+  }
+  // A faster follower closes in: at speed 1.25 it is at x at 0.8 x, the leader at x - 1, so
+  // the gap 1 - 0.2 x falls below the headway at once.
+  f.agents[1].speed = 1.25;
+  Plan faster{{run(f, row(0, 1, 4), 0, 1), run(f, row(0, 0, 3), 0, 1.25)}};
+  r = validateTimedPlan(f, faster);
+  ASSERT_FALSE(r.valid);
+  EXPECT_EQ(r.collisions[0].kind, "edge-edge");
+}
+
+TEST(ContinuousValidator, PointAgentsKeepTheHeadwayAtTargetsAndCrossings) {
+  const double h = kPointHeadway;
+  // Agent 0 passes (1, 0) at t = 1; agent 1 comes down from (1, 1) to rest there for ever,
+  // so it may arrive there h after agent 0's passage, not sooner.
+  Problem p = gridProblem(emptyGrid(3, 2), {{0, 0}, {1, 1}}, {{2, 0}, {1, 0}}, {0, 0});
+  Plan plan{{run(p, row(0, 0, 2), 0, 1), run(p, {{1, 1}, {1, 0}}, h, 1)}};  // arrives at 1 + h
+  EXPECT_TRUE(validateTimedPlan(p, plan).valid);
+  plan.paths[1] = run(p, {{1, 1}, {1, 0}}, h - 0.25, 1);  // arrives 0.25 too soon
+  ValidationReport r = validateTimedPlan(p, plan);
+  ASSERT_EQ(r.collisions.size(), 1u);
+  EXPECT_NEAR(r.collisions[0].tEnter, 1, kEps);
+  EXPECT_NEAR(r.collisions[0].tExit, 1 + h - 0.25, kEps);
+
+  // Two points waiting on one vertex: from the later arrival for ever.
   Problem w = gridProblem(emptyGrid(2, 1), {{0, 0}, {1, 0}}, {{0, 0}, {0, 0}}, {0, 0});
   Plan same{{{{0, at(w, 0, 0)}}, {{0, at(w, 1, 0)}, {1, at(w, 0, 0)}}}};
   r = validateTimedPlan(w, same);
@@ -211,6 +261,20 @@ TEST(ContinuousValidator, PointAgentsCollideOnlyWhenTheyCoincide) {
   EXPECT_NEAR(r.collisions[0].tEnter, 1, kEps);
   EXPECT_EQ(r.collisions[0].tExit, kInf);
   EXPECT_EQ(r.collisions[0].kind, "edge-vertex");
+
+  // Diagonals of one cell cross at its centre, at no vertex: (0, 0) -> (1, 1) and
+  // (1, 0) -> (0, 1) are there at sqrt2 / 2 after their starts.
+  Problem x = gridProblem(emptyGrid(2, 2, 8), {{0, 0}, {1, 0}}, {{1, 1}, {0, 1}}, {0, 0});
+  for (auto [delay, valid] : {std::pair{0.0, false}, {h - 1e-6, false}, {h, true}}) {
+    Plan cross{{run(x, {{0, 0}, {1, 1}}, 0, 1), run(x, {{1, 0}, {0, 1}}, delay, 1)}};
+    r = validateTimedPlan(x, cross);
+    EXPECT_EQ(r.valid, valid) << delay;
+    if (!valid) {
+      ASSERT_EQ(r.collisions.size(), 1u);
+      EXPECT_NEAR(r.collisions[0].tEnter, std::sqrt(0.5), kEps);
+      EXPECT_NEAR(r.collisions[0].tExit, std::sqrt(0.5) + delay, kEps);
+    }
+  }
 }
 
 TEST(ContinuousValidator, SeparateCollisionsOfOnePairAreReportedSeparately) {

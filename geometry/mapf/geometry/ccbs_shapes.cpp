@@ -36,9 +36,10 @@ class ShapeGeometry : public PairGeometry {
       shaped_.push_back(!ag.shape.empty());
       realRadius_.push_back(ag.radius);
       if (ag.shape.empty()) {
-        shapes_.push_back(!problem.grid && problem.g().dimension() == 3
-                              ? Shape::sphere(conflictRadius[a])
-                              : Shape::disc(conflictRadius[a]));
+        const int dim = !problem.grid && problem.g().dimension() == 3 ? 3 : 2;
+        shapes_.push_back(conflictRadius[a] == 0 ? Shape::point(dim)
+                          : dim == 3            ? Shape::sphere(conflictRadius[a])
+                                                : Shape::disc(conflictRadius[a]));
         continue;
       }
       try {
@@ -100,6 +101,9 @@ class ShapeGeometry : public PairGeometry {
   double reach(int agent) const override { return shapes_[agent].boundingRadius(); }
   double contactDistance(int i, int j) const override {
     return !shaped_[i] && !shaped_[j] ? discs_.contactDistance(i, j) : 0;
+  }
+  double headway(int i, int j) const override {
+    return !shaped_[i] && !shaped_[j] ? discs_.headway(i, j) : 0;
   }
 
   std::string footprintKey(int agent) const override {

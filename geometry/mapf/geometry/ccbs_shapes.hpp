@@ -29,7 +29,8 @@ class PairGeometry;
 namespace mapf::geometry {
 
 /// The PairGeometry of `problem`'s agents: Agent::shape parsed by parseShapeSpec, or a disc
-/// of conflictRadius[a] for an agent without a shape. Throws std::invalid_argument for a 3D
+/// of conflictRadius[a] for an agent without a shape (0: a point; two points keep the headway
+/// of model/point_agents.hpp). Throws std::invalid_argument for a 3D
 /// shape (CCBS plans in the plane) or a shape spec that does not parse.
 std::unique_ptr<PairGeometry> makeCcbsShapeGeometry(const Problem& problem,
                                                     const std::vector<double>& conflictRadius);

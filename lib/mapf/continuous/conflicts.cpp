@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include <mapf/continuous/point_headway.hpp>
+
 namespace mapf {
 
 namespace {
@@ -69,9 +71,61 @@ ConflictSplit fullDelaySplit(const MotionConflict& c, double ri, double rj, cons
   return fullDelaySplit(c, g, discsOf(c.i, ri, c.j, rj));
 }
 
+namespace {
+
+// The segments of a path that carry time (zero-length ones, repeated waypoints, do not).
+std::vector<TimedSegment> timedSegments(const TimedPath& p) {
+  std::vector<TimedSegment> out;
+  for (size_t k = 0; k < p.size(); ++k) {
+    const TimedSegment s = segmentOf(p, k);
+    if (s.t1 > s.t0) out.push_back(s);
+  }
+  return out;
+}
+
+// Whether the boxes of two segments' positions are more than `tolerance` apart.
+bool apart(const TimedSegment& sa, const TimedSegment& sb, const Graph& g, double tolerance) {
+  const Point &a0 = g.position(sa.from), &a1 = g.position(sa.to);
+  const Point &b0 = g.position(sb.from), &b1 = g.position(sb.to);
+  const auto gap = [&](double alo, double ahi, double blo, double bhi) {
+    return std::max(std::min(alo, ahi) - std::max(blo, bhi), std::min(blo, bhi) - std::max(alo, ahi));
+  };
+  return gap(a0.x, a1.x, b0.x, b1.x) > tolerance || gap(a0.y, a1.y, b0.y, b1.y) > tolerance ||
+         gap(a0.z, a1.z, b0.z, b1.z) > tolerance;
+}
+
+// Two points with headway h (point_headway.hpp): segments up to h apart in time can collide,
+// so every pair within h is tried; the conflict is the one of the earliest time (the later of
+// the two first visits of a shared point). Pairs of two waits are skipped: two points waiting
+// at one point less than h apart always come with a move/wait collision of the later arrival
+// (its move ends there when its wait starts), or they start there together, which CCBS
+// rejects before searching, and a wait/wait conflict has no split.
+std::optional<MotionConflict> firstHeadwayConflict(int i, const TimedPath& pi, int j,
+                                                   const TimedPath& pj, const Graph& g,
+                                                   const PairGeometry& geo, double h) {
+  const std::vector<TimedSegment> as = timedSegments(pi), bs = timedSegments(pj);
+  std::optional<MotionConflict> best;
+  size_t first = 0;  // bs[first - 1] and earlier end more than h before the current a starts
+  for (const TimedSegment& sa : as) {
+    if (best && sa.t0 >= best->time) break;  // later conflicts of sa start no earlier
+    while (first < bs.size() && bs[first].t1 + h <= sa.t0) ++first;
+    for (size_t k = first; k < bs.size() && bs[k].t0 < sa.t1 + h; ++k) {
+      const TimedSegment& sb = bs[k];
+      if (!sa.isMove() && !sb.isMove()) continue;
+      if (apart(sa, sb, g, kPointShareTolerance)) continue;
+      const TimeInterval c = geo.collisionInterval(i, segmentMotion(sa, g, 0), j, segmentMotion(sb, g, 0));
+      if (!c.empty() && (!best || c.lo < best->time)) best = MotionConflict{i, j, c.lo, sa, sb};
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
 std::optional<MotionConflict> firstConflict(int i, const TimedPath& pi, int j, const TimedPath& pj,
                                       const Graph& g, const PairGeometry& geo) {
   if (pi.empty() || pj.empty()) return std::nullopt;
+  if (const double h = geo.headway(i, j); h > 0) return firstHeadwayConflict(i, pi, j, pj, g, geo, h);
   // 2D boxes: on 3D graphs the pre-test would need z as well, so it is skipped there.
   const bool pretest = g.dimension() == 2;
   const double reach = geo.reach(i) + geo.reach(j);

@@ -4,7 +4,11 @@
 // A path is cut into segments: a move between consecutive waypoints at different vertices,
 // a wait between consecutive waypoints at one vertex, and a final wait at the last vertex
 // that lasts forever (stay-at-target). The first conflict of two paths is the first pair of
-// segments, in time order, whose discs collide (disc_motion.hpp's predicate).
+// segments, in time order, whose discs collide (disc_motion.hpp's predicate). Two point
+// agents follow the headway rule (point_headway.hpp): segments up to the headway h apart in
+// time can collide, and the rules below hold for them with the mover's overlap of a vertex
+// (c, d) = (t - h, t + h), t the time it passes the vertex (any presence of the other point
+// there collides), and the move/move interval ends in closed form.
 //
 // Branching rule (why it is sound). A conflict is split into a constraint C_i on agent i and
 // C_j on agent j such that EVERY way of violating both collides: if agent i does what C_i
@@ -68,7 +72,7 @@ struct TimedSegment {
 
 struct MotionConflict {
   int i = -1, j = -1;
-  double time = 0;  // the collision starts just after this time
+  double time = 0;  // the collision starts just after this time (two points: see PairGeometry)
   TimedSegment si, sj;
 };
 

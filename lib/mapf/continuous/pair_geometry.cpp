@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <mapf/continuous/agent_graph.hpp>
+#include <mapf/continuous/point_headway.hpp>
 
 namespace mapf {
 
@@ -21,11 +22,21 @@ ShapedGeometryFactory& registeredFactory() {
 
 TimeInterval DiscPairGeometry::collisionInterval(int i, const DiscMotion& a, int j,
                                                  const DiscMotion& b) const {
+  if (points(i, j)) {
+    const HeadwayGaps gaps = headwayGaps(a, b);
+    if (!gaps.collide(headway_)) return {};
+    const double t = std::max(gaps.firstA, gaps.firstB);
+    return {t, t + headway_};
+  }
   return mapf::collisionInterval(withRadius(a, radii_[i]), withRadius(b, radii_[j]));
 }
 
 double DiscPairGeometry::unsafeIntervalEnd(int i, const DiscMotion& a, int j,
                                            const DiscMotion& b, double precision) const {
+  if (points(i, j)) {  // closed form: a delayed by d collides for d in (lo - h, hi + h)
+    const HeadwayGaps gaps = headwayGaps(a, b);
+    return gaps.collide(headway_) ? a.t0 + gaps.hi + headway_ : a.t0;
+  }
   return mapf::unsafeIntervalEnd(withRadius(a, radii_[i]), withRadius(b, radii_[j]), precision);
 }
 
@@ -34,6 +45,11 @@ double DiscPairGeometry::contactDistance(int i, int j) const {
 }
 
 TimeInterval DiscPairGeometry::presenceOverlap(int m, const DiscMotion& a, int w, Vector3 at) const {
+  if (points(m, w)) {
+    const double t = passageTime(a, at);
+    if (!(t < kInf)) return {};
+    return {t - headway_, (a.waiting() ? a.t1 : t) + headway_};
+  }
   return mapf::presenceOverlap(withRadius(a, radii_[m]), at, radii_[w]);
 }
 

@@ -15,6 +15,7 @@
 #include <mapf/continuous/disc_motion.hpp>
 #include <mapf/continuous/pair_geometry.hpp>
 #include <mapf/continuous/sipp.hpp>
+#include <mapf/model/point_agents.hpp>
 
 namespace mapf {
 
@@ -27,6 +28,40 @@ constexpr double kCostEps = 1e-9;  // cost increases below this count as none
 // again on it (chains of zero-gain nodes, common when delays are whole multiples of 2r).
 // It accepts overlaps up to 2 * kDetectionSlack deep, far below the validator's 1e-9.
 constexpr double kDetectionSlack = 1e-10;
+
+// Conflict detection in problems with shapes: the shapes' geometry, except that pairs of
+// points have their headway less kDetectionSlack (as the detection copy of DiscPairGeometry
+// has without shapes).
+class ShapedDetection : public PairGeometry {
+ public:
+  ShapedDetection(const PairGeometry& shapes, std::vector<double> radii)
+      : shapes_(shapes), points_(std::move(radii), kPointHeadway - kDetectionSlack) {}
+  TimeInterval collisionInterval(int i, const DiscMotion& a, int j,
+                                 const DiscMotion& b) const override {
+    return of(i, j).collisionInterval(i, a, j, b);
+  }
+  double unsafeIntervalEnd(int i, const DiscMotion& a, int j, const DiscMotion& b,
+                           double precision) const override {
+    return of(i, j).unsafeIntervalEnd(i, a, j, b, precision);
+  }
+  TimeInterval presenceOverlap(int m, const DiscMotion& a, int w, Vector3 at) const override {
+    return of(m, w).presenceOverlap(m, a, w, at);
+  }
+  bool footprintClear(int agent, const GridMap& map, Cell a, Cell b) const override {
+    return shapes_.footprintClear(agent, map, a, b);
+  }
+  std::string footprintKey(int agent) const override { return shapes_.footprintKey(agent); }
+  double reach(int agent) const override { return shapes_.reach(agent); }
+  double contactDistance(int i, int j) const override { return of(i, j).contactDistance(i, j); }
+  double headway(int i, int j) const override { return of(i, j).headway(i, j); }
+
+ private:
+  const PairGeometry& of(int i, int j) const {
+    return shapes_.headway(i, j) > 0 ? static_cast<const PairGeometry&>(points_) : shapes_;
+  }
+  const PairGeometry& shapes_;
+  DiscPairGeometry points_;
+};
 
 struct CcbsOptions {
   bool disjointSplitting = true;
@@ -87,11 +122,6 @@ class CcbsSearch {
  private:
   bool makespan() const { return problem_.rules.objective == Objective::Makespan; }
   double radius(int a) const { return problem_.agents[a].radius; }
-  // The radius used for conflicts: a point agent (radius 0, or below kPointAgentRadius)
-  // counts as a disc of kPointAgentRadius, so that two points that would coincide are seen
-  // as conflicting (the disc predicate alone never fires for radius 0). The usable subgraph
-  // keeps radius(a).
-  double conflictRadius(int a) const { return std::max(radius(a), kPointAgentRadius); }
   double planCost(const std::vector<double>& costs) const {
     double c = 0;
     for (double x : costs) c = makespan() ? std::max(c, x) : c + x;
@@ -124,7 +154,8 @@ class CcbsSearch {
   const Deadline& deadline_;
   int n_;
   std::unique_ptr<PairGeometry> geometry_;  // discs (closed form) or shapes (geometry/)
-  // Discs: the same radii less kDetectionSlack, for conflict detection only (see run()).
+  // Discs: the same radii less kDetectionSlack (points: the headway less it), for conflict
+  // detection only (see buildGeometry); with shapes, the points' headway less it.
   std::unique_ptr<PairGeometry> detectionGeometry_;
   const PairGeometry& detection() const {
     return detectionGeometry_ ? *detectionGeometry_ : *geometry_;
@@ -443,14 +474,17 @@ bool CcbsSearch::buildGeometry(std::string& error) {
   std::vector<double> radii(n_);
   bool shaped = false;
   for (int a = 0; a < n_; ++a) {
-    radii[a] = conflictRadius(a);
+    radii[a] = radius(a);
     shaped = shaped || !problem_.agents[a].shape.empty();
   }
   if (!shaped) {
+    // Points stay points (radius 0) in the detection geometry: the slack is taken off their
+    // headway instead (a split delays a point until it is exactly the headway apart).
     std::vector<double> detect = radii;
-    for (double& r : detect) r = std::max(0.0, r - kDetectionSlack);
-    detectionGeometry_ = std::make_unique<DiscPairGeometry>(std::move(detect));
-    geometry_ = std::make_unique<DiscPairGeometry>(std::move(radii));
+    for (double& r : detect) r = r > kDetectionSlack ? r - kDetectionSlack : r;
+    detectionGeometry_ =
+        std::make_unique<DiscPairGeometry>(std::move(detect), kPointHeadway - kDetectionSlack);
+    geometry_ = std::make_unique<DiscPairGeometry>(std::move(radii), kPointHeadway);
     return true;
   }
   const ShapedGeometryFactory* factory = shapedGeometryFactory();
@@ -464,6 +498,7 @@ bool CcbsSearch::buildGeometry(std::string& error) {
     error = std::string("ccbs: ") + ex.what();
     return false;
   }
+  detectionGeometry_ = std::make_unique<ShapedDetection>(*geometry_, std::move(radii));
   return true;
 }
 

@@ -39,25 +39,14 @@
 //   costs nothing more and has fewer conflicts, the node adopts it instead of branching.
 // Positions are the vertices' (x, y); z is ignored. Stay-at-target only; sum of costs or makespan. Every disc overlap is a conflict: the
 // discrete forbidden-conflict kinds of Rules do not apply.
-// Point agents (radius 0): the continuous validator counts two points at the same place at
-// the same time as a collision, which the disc predicate never sees. CCBS therefore detects
-// and splits conflicts of a radius-0 agent as if it were a disc of kPointAgentRadius (it
-// still uses every vertex and edge a point may use). This is conservative by at most that
-// radius: plans keep points at least 2 kPointAgentRadius apart (and a point at least
-// r + kPointAgentRadius from a disc of radius r), so they always pass the validator; the
-// sum of costs is optimal for that slightly inflated predicate (it can exceed the optimum
-// for true points by delays of the order of kPointAgentRadius / speed per conflict).
-// Known limit: each split raises a node's cost by about the sum of the two radii over the
-// speed, so instances whose proof needs a large cost rise between points (two points swapping
-// through a corridor with a detour) need very many nodes and time out; points that cross or
-// pass each other are solved at once.
+// Point agents (radius 0, no shape): two points keep the headway of model/point_agents.hpp
+// (they may be at the same point only at times at least kPointHeadway apart); their splits
+// and conflicts come from lib/continuous/point_headway.hpp through the same rules, so the sum
+// of costs is optimal for that model. A point and a disc collide when the point is inside the
+// disc.
 #include <mapf/solvers/solver.hpp>
 
 namespace mapf {
-
-/// The conflict radius of a point agent (see above); far above the validator's 1e-9
-/// tolerance, far below any map's scale.
-constexpr double kPointAgentRadius = 1e-6;
 
 /// Registers "ccbs".
 void registerCcbs();

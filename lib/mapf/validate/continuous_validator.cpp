@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string>
 
+#include <mapf/model/point_agents.hpp>
+#include <mapf/validate/point_headway.hpp>
 #include <mapf/validate/trajectory_sweep.hpp>
 
 namespace mapf {
@@ -135,9 +137,11 @@ class PathChecker {
 
 using Trajectory = sweep::Trajectory<MovingDisc>;
 
-Trajectory trajectory(const Problem& problem, const Agent& agent, const TimedPath& path) {
-  const double r = agent.radius;
-  const double lo[3] = {-r, -r, -r}, hi[3] = {r, r, r};
+// A point's boxes are grown by the tolerance within which two positions are one point.
+Trajectory trajectory(const Problem& problem, const Agent& agent, const TimedPath& path,
+                      double tolerance) {
+  const double r = agent.radius, pad = r > 0 ? r : tolerance;
+  const double lo[3] = {-pad, -pad, -pad}, hi[3] = {pad, pad, pad};
   return sweep::buildTrajectory<MovingDisc>(
       problem, path, [&](const Point& from, const Point& to, double t0, double t1) {
         sweep::Segment<MovingDisc> s{MovingDisc{t0, t1, from, to, r}, {}};
@@ -194,13 +198,19 @@ ValidationReport validateTimedPlan(const Problem& problem, const Plan& plan,
   std::vector<char> usable(m, 0);
   for (int i = 0; i < m; ++i) {
     usable[i] = checker.check(i, plan.paths[i]);
-    if (usable[i]) trajectories[i] = trajectory(problem, problem.agents[i], plan.paths[i]);
+    if (usable[i])
+      trajectories[i] =
+          trajectory(problem, problem.agents[i], plan.paths[i], options.overlapTolerance);
     addCosts(problem, problem.agents[i], plan.paths[i], report);
   }
 
+  const auto point = [&](int i) { return problem.agents[i].radius == 0; };
   for (int i = 0; i < m; ++i)
     for (int j = i + 1; j < m; ++j)
-      if (usable[i] && usable[j])
+      if (usable[i] && usable[j] && point(i) && point(j))
+        sweepPointPair(i, trajectories[i], j, trajectories[j], kPointHeadway,
+                       options.headwayTolerance, options.overlapTolerance, report.collisions);
+      else if (usable[i] && usable[j])
         sweep::sweepPair(
             i, trajectories[i], j, trajectories[j],
             [&](const sweep::Segment<MovingDisc>& a, const sweep::Segment<MovingDisc>& b)

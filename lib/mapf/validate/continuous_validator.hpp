@@ -14,10 +14,12 @@
 // - Two discs collide when the distance of their centres is LESS than the sum of their radii
 //   by more than `overlapTolerance`: discs that touch exactly do not collide. The reported
 //   interval is then the exact one in which the distance is less than the sum of radii.
-// - Two point agents (both radius 0) can never overlap by that rule; they collide when they
-//   are at the same position at the same time (distance <= overlapTolerance). Such a collision
-//   is often a single instant (tEnter == tExit): two points crossing at a junction, or
-//   swapping along one edge.
+// - Two point agents (both radius 0) follow the headway rule of model/point_agents.hpp: they
+//   collide when they are at the same position (within overlapTolerance) at two times less
+//   than kPointHeadway - headwayTolerance apart (point_headway.hpp); exactly kPointHeadway
+//   apart is valid. Such a collision is reported with t = [the two times] at the shared point
+//   where they come closest in time (an instant when they coincide), merged over the
+//   collisions of one pair whose times meet; its kind is that of the two segments there.
 // - A collision is one maximal time interval of overlap of one pair of agents; intervals of
 //   consecutive segments that touch are merged. Its kind is the kind at the moment of entry:
 //   "vertex-vertex" (both waiting), "edge-vertex" (one moving, one waiting), "edge-edge" (both
@@ -34,7 +36,7 @@
 //   has the wrong duration) do not stop the collision check: the motion is taken as written.
 // - Broad phase: each trajectory is cut into runs of consecutive segments with a bounding
 //   box; two agents' runs, then segments, are compared only where their time windows overlap
-//   and their boxes meet.
+//   and their boxes meet (two points: their segments up to kPointHeadway apart in time).
 #include <mapf/model/plan.hpp>
 #include <mapf/model/problem.hpp>
 #include <mapf/validate/disc_collision.hpp>
@@ -45,6 +47,7 @@ namespace mapf {
 struct ContinuousValidationOptions {
   double durationTolerance = 1e-6;  // relative tolerance on a move's duration
   double overlapTolerance = 1e-9;   // depth of overlap (distance units) that is ignored
+  double headwayTolerance = 1e-9;   // point agents: shortfall of the headway (time) ignored
 };
 
 /// Checks every path and every pair of agents; fills errors, collisions and costs

@@ -39,14 +39,13 @@ std::optional<OverlapTimes> discCollisionInterval(const MovingDisc& a, const Mov
   const Vec3 p0 = positionAt(b, lo) - positionAt(a, lo);
   const Vec3 d = velocity(b) - velocity(a);
   const double sumRadii = a.radius + b.radius;
-  const bool points = sumRadii <= 0;
   // Discs collide when |p| < R - tol somewhere; the reported interval is then where |p| < R.
-  // Points collide when |p| <= tol.
-  const double reach = points ? overlapTolerance : sumRadii - overlapTolerance;
+  // (Two points never overlap: their rule is point_headway.hpp's.)
+  const double reach = sumRadii - overlapTolerance;
   if (reach <= 0) return std::nullopt;
   const double reach2 = reach * reach;
-  const double bound2 = points ? reach2 : sumRadii * sumRadii;
-  const auto inside = [&](double dist2) { return points ? dist2 <= reach2 : dist2 < reach2; };
+  const double bound2 = sumRadii * sumRadii;
+  const auto inside = [&](double dist2) { return dist2 < reach2; };
 
   const double a2 = dot(d, d);
   if (a2 < kStillSquared) {  // constant distance over the whole window
@@ -67,11 +66,6 @@ std::optional<OverlapTimes> discCollisionInterval(const MovingDisc& a, const Mov
   if (!inside(dot(closestInWindow, closestInWindow))) return std::nullopt;
   const double half = std::sqrt((bound2 - dMin2) / a2);
   const double sEnter = sMin - half, sExit = sMin + half;  // interval of overlap
-  if (points) {  // moving points coincide at a single instant, the closest approach
-    if (sExit < 0 || sEnter > width) return std::nullopt;
-    const double s = std::clamp(sMin, 0.0, width);
-    return OverlapTimes{lo + s, lo + s};
-  }
   if (sExit <= 0 || sEnter >= width) return std::nullopt;
   return OverlapTimes{lo + std::max(sEnter, 0.0), lo + std::min(sExit, width)};
 }

@@ -1,8 +1,8 @@
 #pragma once
 // Narrow phase of the continuous validator: one pair of discs on straight constant-velocity
 // motions, and a disc's segment against one grid cell. Conventions are those of
-// continuous_validator.hpp (touching is not a collision; two point agents collide when they
-// coincide).
+// continuous_validator.hpp (touching is not a collision; two point agents are checked by
+// point_headway.hpp instead).
 #include <optional>
 
 #include <mapf/model/graph.hpp>
