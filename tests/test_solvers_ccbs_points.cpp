@@ -11,6 +11,9 @@
 
 #include "continuous_plan_check.hpp"
 #include "io_test_util.hpp"
+#include <mapf/geometry/ccbs_shapes.hpp>
+#include <mapf/geometry/shape.hpp>
+#include <mapf/geometry/shaped_validation.hpp>
 #include <mapf/io/instance.hpp>
 #include <mapf/io/task_problem.hpp>
 #include <mapf/model/point_agents.hpp>
@@ -20,6 +23,9 @@
 
 using namespace mapf;
 using mapf::testing::sourceDir;
+
+// The optima below are worked out for a headway of one time unit.
+static_assert(kPointHeadway == 1, "tests/test_solvers_ccbs_points.cpp assumes kPointHeadway = 1");
 
 namespace {
 
@@ -91,6 +97,25 @@ TEST(SolversCcbsPoints, LatticeHeadOnSwap) {
   }
 }
 
+TEST(SolversCcbsPoints, PointsKeepTheHeadwayBesideAShapedAgent) {
+  // The lattice swap with a 0.4 x 0.4 box crossing the top row (8 -> 11) at the same time:
+  // with a shape in the problem the pairs of points go through the shapes' geometry, and keep
+  // their headway there too. The points detour along the bottom row (8 as above) and the box
+  // goes straight (3), a unit from the middle row: 11.
+  geometry::registerCcbsShapes();
+  Problem p = loadRoadmapProblem(sourceDir() + "/data/roadmaps/lattice.graphml",
+                                 sourceDir() + "/tests/data/points/lattice_swap_tasks.xml");
+  Agent box{8, 11, geometry::parseShapeSpec("box:0.4x0.4").boundingRadius(), 1};
+  box.shape = "box:0.4x0.4";
+  p.agents.push_back(box);
+  const SolveResult r = run("ccbs", p);
+  ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
+  const ValidationReport v = geometry::validateShapedPlan(p, r.plan);
+  EXPECT_TRUE(v.valid) << (v.errors.empty() ? "collision" : v.errors.front());
+  EXPECT_EQ(mapf::testing::pointHeadwayCheck(r.plan.paths[0], r.plan.paths[1], kPointHeadway, 1e-9), "");
+  EXPECT_NEAR(r.costs.soc, 11, 1e-9);
+}
+
 TEST(SolversCcbsPoints, FollowingAtTheHeadwayIsAllowed) {
   // A corridor 0 - 1 - 2 - 3 - 4: agent 0 from 1 to 4, agent 1 from 0 to 3, same direction.
   // Both go at once: they are one unit (one time unit) apart everywhere, exactly the
@@ -116,7 +141,7 @@ TEST(SolversCcbsPoints, NeverWorseThanCbsOnFourNeighbourGrids) {
   // or swapping conflict) keeps the headway of 1, so the continuous optimum is at most the
   // discrete one. Random 5 x 5 maps with 20% obstacles and 4 agents.
   std::mt19937 rng(12);
-  int compared = 0, cheaper = 0;
+  int compared = 0;
   for (int inst = 0; inst < 12; ++inst) {
     GridMap m(5, 5);
     for (int y = 0; y < 5; ++y)
@@ -143,9 +168,7 @@ TEST(SolversCcbsPoints, NeverWorseThanCbsOnFourNeighbourGrids) {
     const SolveResult ccbs = run("ccbs", p);
     expectValid(p, ccbs);
     EXPECT_LE(ccbs.costs.soc, cbs.costs.soc + 1e-9) << "instance " << inst;
-    cheaper += ccbs.costs.soc < cbs.costs.soc - 1e-9 ? 1 : 0;
     ++compared;
   }
   EXPECT_GE(compared, 6);
-  (void)cheaper;  // continuous waits can beat unit steps, but need not on such small maps
 }
