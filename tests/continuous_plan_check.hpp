@@ -34,10 +34,13 @@ inline SampledPos sampleAt(const Graph& g, const TimedPath& p, double t) {
 
 /// Point agents: per vertex, the closed time intervals during which `path` is there (a pass is
 /// an instant; the last one lasts for ever).
-inline std::vector<std::pair<VertexId, std::pair<double, double>>> vertexVisits(const TimedPath& p) {
-  std::vector<std::pair<VertexId, std::pair<double, double>>> out;
+using Visit = std::pair<VertexId, std::pair<double, double>>;
+inline std::vector<Visit> vertexVisits(const TimedPath& p) {
+  std::vector<Visit> out;
   for (size_t k = 0; k < p.size(); ++k) {
-    const double until = k + 1 == p.size() ? std::numeric_limits<double>::infinity() : p[k + 1].v == p[k].v ? p[k + 1].t : p[k].t;
+    const double until = k + 1 == p.size()        ? std::numeric_limits<double>::infinity()
+                         : p[k + 1].v == p[k].v ? p[k + 1].t
+                                                : p[k].t;
     out.push_back({p[k].v, {p[k].t, until}});
   }
   return out;
@@ -47,7 +50,8 @@ inline std::vector<std::pair<VertexId, std::pair<double, double>>> vertexVisits(
 /// on shared edges (edges crossing in the plane are left to the validator): their times at one
 /// vertex at least h - slack apart, and on one edge the time gap, affine along it, outside
 /// (-h + slack, h - slack).
-inline std::string pointHeadwayCheck(const TimedPath& a, const TimedPath& b, double h, double slack) {
+inline std::string pointHeadwayCheck(const TimedPath& a, const TimedPath& b, double h,
+                                     double slack) {
   const double need = h - slack;
   for (const auto& [u, ta] : vertexVisits(a))
     for (const auto& [v, tb] : vertexVisits(b)) {

@@ -25,7 +25,8 @@ DiscMotion wait(double x, double y, double t0, double t1) {
   return DiscMotion::wait({x, y, 0}, t0, t1, 0);
 }
 MovingDisc asValidatorMotion(const DiscMotion& m) {
-  return MovingDisc{m.t0, m.t1, Point{m.from.x, m.from.y, m.from.z}, Point{m.to.x, m.to.y, m.to.z}, 0};
+  return MovingDisc{m.t0, m.t1, Point{m.from.x, m.from.y, m.from.z},
+                    Point{m.to.x, m.to.y, m.to.z}, 0};
 }
 // The smallest |gap| of a gap range (0 when it holds 0).
 double smallestGap(const HeadwayGaps& g) {
@@ -105,7 +106,8 @@ TEST(ContinuousPointHeadway, AgreesWithTheValidatorOnRandomLatticeMotions) {
       if (rng() % 5 == 0) x1 = x0, y1 = y0;  // a wait
       const double t0 = start(rng);
       const double len = std::hypot(x1 - x0, y1 - y0);
-      const double t1 = len > 0 ? t0 + len / speed(rng) : (rng() % 4 == 0 ? kInf : t0 + start(rng) + 0.1);
+      const double rest = rng() % 4 == 0 ? kInf : t0 + start(rng) + 0.1;  // a final wait, or not
+      const double t1 = len > 0 ? t0 + len / speed(rng) : rest;
       x = DiscMotion{{double(x0), double(y0), 0}, {double(x1), double(y1), 0}, t0, t1, 0};
     }
     const HeadwayGaps g = headwayGaps(m[0], m[1]);

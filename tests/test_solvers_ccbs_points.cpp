@@ -112,7 +112,8 @@ TEST(SolversCcbsPoints, PointsKeepTheHeadwayBesideAShapedAgent) {
   ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
   const ValidationReport v = geometry::validateShapedPlan(p, r.plan);
   EXPECT_TRUE(v.valid) << (v.errors.empty() ? "collision" : v.errors.front());
-  EXPECT_EQ(mapf::testing::pointHeadwayCheck(r.plan.paths[0], r.plan.paths[1], kPointHeadway, 1e-9), "");
+  EXPECT_EQ(
+      mapf::testing::pointHeadwayCheck(r.plan.paths[0], r.plan.paths[1], kPointHeadway, 1e-9), "");
   EXPECT_NEAR(r.costs.soc, 11, 1e-9);
 }
 
@@ -145,7 +146,8 @@ TEST(SolversCcbsPoints, NeverWorseThanCbsOnFourNeighbourGrids) {
   for (int inst = 0; inst < 12; ++inst) {
     GridMap m(5, 5);
     for (int y = 0; y < 5; ++y)
-      for (int x = 0; x < 5; ++x) m.setBlocked(x, y, std::uniform_int_distribution<int>(0, 99)(rng) < 20);
+      for (int x = 0; x < 5; ++x)
+        m.setBlocked(x, y, std::uniform_int_distribution<int>(0, 99)(rng) < 20);
     auto grid = std::make_shared<const Grid>(m, 4);
     if (grid->graph().numVertices() < 10) continue;
     std::uniform_int_distribution<int> pick(0, grid->graph().numVertices() - 1);

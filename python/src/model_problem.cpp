@@ -342,7 +342,8 @@ objective
 An agent: its source (start) and target (goal) vertex, and its body and speed.
 
 radius
-    A disc (sphere in 3D) of this radius; 0 is a point agent. Setting it makes the agent a
+    A disc (sphere in 3D) of this radius; 0 is a point agent (in continuous time two
+    points keep a headway of one time unit, docs/model.md). Setting it makes the agent a
     disc (and clears any shape).
 shape
     A large agent's shape in compact form, or None: "disc:R", "box:WxH[@YAW]",

@@ -88,7 +88,8 @@ bool apart(const TimedSegment& sa, const TimedSegment& sb, const Graph& g, doubl
   const Point &a0 = g.position(sa.from), &a1 = g.position(sa.to);
   const Point &b0 = g.position(sb.from), &b1 = g.position(sb.to);
   const auto gap = [&](double alo, double ahi, double blo, double bhi) {
-    return std::max(std::min(alo, ahi) - std::max(blo, bhi), std::min(blo, bhi) - std::max(alo, ahi));
+    return std::max(std::min(alo, ahi) - std::max(blo, bhi),
+                    std::min(blo, bhi) - std::max(alo, ahi));
   };
   return gap(a0.x, a1.x, b0.x, b1.x) > tolerance || gap(a0.y, a1.y, b0.y, b1.y) > tolerance ||
          gap(a0.z, a1.z, b0.z, b1.z) > tolerance;
@@ -105,15 +106,17 @@ std::optional<MotionConflict> firstHeadwayConflict(int i, const TimedPath& pi, i
                                                    const PairGeometry& geo, double h) {
   const std::vector<TimedSegment> as = timedSegments(pi), bs = timedSegments(pj);
   std::optional<MotionConflict> best;
-  size_t first = 0;  // bs[first - 1] and earlier end more than h before the current a starts
+  size_t first = 0;  // the segments of pj before it end at least h before sa (and later ones)
   for (const TimedSegment& sa : as) {
-    if (best && sa.t0 >= best->time) break;  // later conflicts of sa start no earlier
+    // A conflict's time is no earlier than its segments' starts: none of sa or later is first.
+    if (best && sa.t0 >= best->time) break;
     while (first < bs.size() && bs[first].t1 + h <= sa.t0) ++first;
     for (size_t k = first; k < bs.size() && bs[k].t0 < sa.t1 + h; ++k) {
       const TimedSegment& sb = bs[k];
       if (!sa.isMove() && !sb.isMove()) continue;
       if (apart(sa, sb, g, kPointShareTolerance)) continue;
-      const TimeInterval c = geo.collisionInterval(i, segmentMotion(sa, g, 0), j, segmentMotion(sb, g, 0));
+      const TimeInterval c =
+          geo.collisionInterval(i, segmentMotion(sa, g, 0), j, segmentMotion(sb, g, 0));
       if (!c.empty() && (!best || c.lo < best->time)) best = MotionConflict{i, j, c.lo, sa, sb};
     }
   }
@@ -125,7 +128,8 @@ std::optional<MotionConflict> firstHeadwayConflict(int i, const TimedPath& pi, i
 std::optional<MotionConflict> firstConflict(int i, const TimedPath& pi, int j, const TimedPath& pj,
                                       const Graph& g, const PairGeometry& geo) {
   if (pi.empty() || pj.empty()) return std::nullopt;
-  if (const double h = geo.headway(i, j); h > 0) return firstHeadwayConflict(i, pi, j, pj, g, geo, h);
+  if (const double h = geo.headway(i, j); h > 0)
+    return firstHeadwayConflict(i, pi, j, pj, g, geo, h);
   // 2D boxes: on 3D graphs the pre-test would need z as well, so it is skipped there.
   const bool pretest = g.dimension() == 2;
   const double reach = geo.reach(i) + geo.reach(j);

@@ -8,7 +8,9 @@ namespace mapf {
 namespace {
 
 Vector3 sub(Vector3 a, Vector3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vector3 along(Vector3 p, Vector3 d, double s) { return {p.x + s * d.x, p.y + s * d.y, p.z + s * d.z}; }
+Vector3 along(Vector3 p, Vector3 d, double s) {
+  return {p.x + s * d.x, p.y + s * d.y, p.z + s * d.z};
+}
 double dot(Vector3 a, Vector3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 double norm(Vector3 a) { return std::sqrt(dot(a, a)); }
 Vector3 cross(Vector3 a, Vector3 b) {

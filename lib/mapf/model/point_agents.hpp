@@ -20,14 +20,14 @@
 // split: two points that must swap ends of a row need a cost rise of 2 (one detours), and the
 // number of nodes below that bound grows like (2 / s)^2 (measured: discs of radius 0.01,
 // 0.005, 0.002 need 2151, 7904, 32003 nodes on the lattice swap of tests/data/points, and
-// radius 5e-7 never finishes). So a separation that is tiny compared with an edge never terminates on such
-// instances, in space or in time, and one of about an edge's length in space would make a
-// "point" a disc of real size (which --radius already gives). A separation of one time unit
-// keeps points points (they may pass arbitrarily close at different places) and is the
-// continuous version of the paper's discrete model on unit graphs: a plan of unit moves at
-// speed 1 without vertex, edge or swapping conflicts keeps it, so on 4-neighbour grids ccbs
-// never costs more than cbs for point agents, and its splits forbid windows of about one time
-// unit each, as CBS's do.
+// radius 5e-7 never finishes). So a separation that is tiny compared with an edge never
+// terminates on such instances, in space or in time, and one of about an edge's length in
+// space would make a "point" a disc of real size (which --radius already gives). A
+// separation of one time unit keeps points points (they may pass arbitrarily close at
+// different places) and is the continuous version of the paper's discrete model on unit
+// graphs: a plan of unit moves at speed 1 without vertex, edge or swapping conflicts keeps
+// it, so on 4-neighbour grids ccbs never costs more than cbs for point agents, and its splits
+// forbid windows of about one time unit each, as CBS's do.
 namespace mapf {
 
 /// The minimum separation in time (time units) of two point agents at any shared point.
