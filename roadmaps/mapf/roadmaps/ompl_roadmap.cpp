@@ -84,6 +84,10 @@ class SweptShapeValidator : public ob::MotionValidator {
 class LazyRoadmap : public og::LazyPRM {
  public:
   using og::LazyPRM::LazyPRM;
+  // OMPL 1.5's ~LazyPRM does not free the milestones' states (LeakSanitizer shows every
+  // state cloned in grow() lost); freeMemory() frees them and empties the graph, so a base
+  // destructor that did free them would find nothing left to free twice.
+  ~LazyRoadmap() override { freeMemory(); }
   void grow(const ob::PlannerTerminationCondition& ptc) {
     if (!isSetup()) setup();
     ob::ValidStateSamplerPtr sampler = si_->allocValidStateSampler();
