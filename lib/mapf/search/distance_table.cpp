@@ -19,9 +19,14 @@ std::vector<int> stepsToTarget(const StepGraph& g, VertexId target) {
   return dist;
 }
 
-DistanceTable::DistanceTable(const StepGraph& g, const std::vector<VertexId>& targets) {
+DistanceTable::DistanceTable(const StepGraph& g, const std::vector<VertexId>& targets,
+                             const Deadline& deadline) {
   tables_.reserve(targets.size());
-  for (VertexId t : targets) tables_.push_back(stepsToTarget(g, t));
+  for (VertexId t : targets) {
+    if (deadline.expired()) return;  // one search per table: checked before each
+    tables_.push_back(stepsToTarget(g, t));
+  }
+  complete_ = true;
 }
 
 }  // namespace mapf

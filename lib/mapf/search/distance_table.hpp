@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <mapf/search/step_graph.hpp>
+#include <mapf/util/deadline.hpp>
 
 namespace mapf {
 
@@ -16,12 +17,19 @@ std::vector<int> stepsToTarget(const StepGraph& g, VertexId target);
 /// One table per target, for all agents of a problem.
 class DistanceTable {
  public:
-  DistanceTable(const StepGraph& g, const std::vector<VertexId>& targets);
+  DistanceTable() = default;
+  /// The tables of `targets`, in order. Stops early when `deadline` expires: then complete()
+  /// is false and only the first tables are built (the caller reports the timeout).
+  DistanceTable(const StepGraph& g, const std::vector<VertexId>& targets,
+                const Deadline& deadline = Deadline::never());
+  /// Whether every target's table was built.
+  bool complete() const { return complete_; }
   const std::vector<int>& toTarget(int agent) const { return tables_[agent]; }
   int steps(int agent, VertexId v) const { return tables_[agent][v]; }
 
  private:
   std::vector<std::vector<int>> tables_;
+  bool complete_ = false;
 };
 
 }  // namespace mapf

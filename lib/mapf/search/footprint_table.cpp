@@ -13,7 +13,8 @@ Point at(Cell c) { return Point{double(c.x), double(c.y), 0}; }
 
 }  // namespace
 
-FootprintTable::FootprintTable(const Problem& problem, std::unique_ptr<FootprintGeometry> geometry)
+FootprintTable::FootprintTable(const Problem& problem, std::unique_ptr<FootprintGeometry> geometry,
+                               const Deadline& deadline)
     : grid_(*problem.grid), geometry_(std::move(geometry)) {
   if (!problem.onGrid()) throw std::invalid_argument("FootprintTable needs a grid problem");
   dirs_.push_back({0, 0});
@@ -23,17 +24,26 @@ FootprintTable::FootprintTable(const Problem& problem, std::unique_ptr<Footprint
   for (int i = 0; i < static_cast<int>(dirs_.size()); ++i)
     dirIndex_[dirs_[i].x + 3][dirs_[i].y + 3] = i;
 
+  const size_t n = numFootprints(), d = dirs_.size();
+  blocks_.resize(n * n * d * d);
+  offsets_.resize(n * n * d);
+
   const Graph& g = grid_.graph();
   const GridMap& map = grid_.map();
+  // A clear() query of a large footprint sweeps many cells: the deadline is checked every 64
+  // vertices.
+  auto late = [&](VertexId v) { return (v & 63) == 0 && deadline.expired(); };
   for (int f = 0; f < numFootprints(); ++f) {
     std::vector<char> ok(g.numVertices(), 0);
     for (VertexId v = 0; v < g.numVertices(); ++v) {
+      if (late(v)) return;
       const Cell c = grid_.cellOf(v);
       ok[v] = geometry_->clear(f, map, c, c);
     }
     Graph sub(g.dimension());
     for (VertexId v = 0; v < g.numVertices(); ++v) sub.addVertex(g.position(v));
     for (VertexId u = 0; u < g.numVertices(); ++u) {
+      if (late(u)) return;
       if (!ok[u]) continue;
       for (const Edge& e : g.neighbors(u))
         if (ok[e.to] && geometry_->clear(f, map, grid_.cellOf(u), grid_.cellOf(e.to)))
@@ -42,9 +52,6 @@ FootprintTable::FootprintTable(const Problem& problem, std::unique_ptr<Footprint
     usable_.push_back(std::make_unique<StepGraph>(sub));
     usableVertex_.push_back(std::move(ok));
   }
-  const size_t n = numFootprints(), d = dirs_.size();
-  blocks_.resize(n * n * d * d);
-  offsets_.resize(n * n * d);
 }
 
 int FootprintTable::direction(VertexId u, VertexId v) const {

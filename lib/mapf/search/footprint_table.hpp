@@ -21,6 +21,7 @@
 #include <mapf/model/problem.hpp>
 #include <mapf/search/footprint_geometry.hpp>
 #include <mapf/search/step_graph.hpp>
+#include <mapf/util/deadline.hpp>
 
 namespace mapf {
 
@@ -31,8 +32,11 @@ struct GridAction {
 
 class FootprintTable {
  public:
-  /// `problem` must be on a grid; `geometry` gives its agents' footprints.
-  FootprintTable(const Problem& problem, std::unique_ptr<FootprintGeometry> geometry);
+  /// `problem` must be on a grid; `geometry` gives its agents' footprints. When `deadline`
+  /// expires while the usable subgraphs are built, the table is incomplete (some footprints
+  /// have no usable graph): the caller must check the deadline before using it.
+  FootprintTable(const Problem& problem, std::unique_ptr<FootprintGeometry> geometry,
+                 const Deadline& deadline = Deadline::never());
 
   const Grid& grid() const { return grid_; }
   const FootprintGeometry& geometry() const { return *geometry_; }

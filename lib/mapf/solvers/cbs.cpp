@@ -80,7 +80,6 @@ CbsSearch::CbsSearch(const Problem& problem, CbsOptions options,
     : problem_(problem),
       options_(options),
       graph_(problem.g()),
-      distances_(graph_, goalsOf(problem)),
       finder_(problem.rules, problem.g().numVertices()),
       lowLevel_(graph_),
       constraints_(problem.g().numVertices()),
@@ -89,7 +88,6 @@ CbsSearch::CbsSearch(const Problem& problem, CbsOptions options,
   if (footprints_) {
     for (int f = 0; f < footprints_->numFootprints(); ++f)
       footprintSearch_.push_back(std::make_unique<SpaceTimeAStar>(footprints_->usableGraph(f)));
-    footprintSteps_ = footprintDistances(problem, *footprints_);
   }
   options_.targetReasoning = finder_.enableTargetReasoning(options.targetReasoning);
   options_.disjointSplitting = options.disjointSplitting &&
@@ -331,7 +329,11 @@ SolveResult CbsSearch::run(const Deadline& deadline) {
         "cbs refuses objective fuel: with free waits its constraint tree may grow without "
         "bound at one cost, so it cannot promise an optimal plan; use soc or makespan, "
         "pp, or joint-astar on tiny instances"));
-  if (std::string why = provablyInfeasible(problem_, distances_); !why.empty())
+  // The per-agent distance tables (the low level's heuristics), within the time limit.
+  distances_ = DistanceTable(graph_, goalsOf(problem_), deadline);
+  if (footprints_) footprintSteps_ = footprintDistances(problem_, *footprints_, deadline);
+  if (deadline.expired()) return finish(failure(SolveStatus::Timeout, "time limit reached"));
+  if (std::string why = provablyInfeasible(problem_, graph_, distances_, deadline); !why.empty())
     return finish(failure(SolveStatus::Infeasible, why));
   if (footprints_)
     if (std::string why = largeAgentsInfeasible(problem_, *footprints_, footprintSteps_);
@@ -471,9 +473,7 @@ SolveResult CbsSearch::run(const Deadline& deadline) {
 }
 
 SolveResult CbsSolverBase::keepSearch(std::unique_ptr<CbsSearch> search, const Deadline& deadline) {
-  last_.reset();  // the previous run's tree, if any
-  last_ = std::move(search);
-  return last_->run(deadline);
+  return keep(std::move(search)).run(deadline);
 }
 
 CbsSolver::CbsSolver() {
@@ -506,10 +506,11 @@ SolveResult CbsSolver::solve(const Problem& problem, const Deadline& deadline) {
     if (std::string why = largeAgentsUnsupported(problem, "cbs"); !why.empty())
       return failure(SolveStatus::Error, why);
     try {
-      footprints = makeFootprintTable(problem);
+      footprints = makeFootprintTable(problem, deadline);
     } catch (const std::invalid_argument& e) {
       return failure(SolveStatus::Error, std::string("cbs: ") + e.what());
     }
+    if (deadline.expired()) return failure(SolveStatus::Timeout, "time limit reached");
   }
   return keepSearch(std::make_unique<CbsSearch>(problem, options, std::move(footprints)),
                     deadline);

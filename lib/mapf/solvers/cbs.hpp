@@ -165,8 +165,8 @@ class CbsSearch {
 
 /// Base of the CBS-family solvers. Freeing a large constraint tree takes a noticeable time
 /// (about 0.1-0.2 s for 10^5 nodes, one allocation per path, node and conflict), which would
-/// push a timed-out solve call past its deadline: the last search is kept until the solver
-/// solves again or is destroyed, outside the solve call.
+/// push a timed-out solve call past its deadline: the last search is kept (Solver::keep)
+/// until the solver solves again or is destroyed, outside the solve call.
 class CbsSolverBase : public Solver {
  protected:
   SolveResult keepSearch(std::unique_ptr<CbsSearch> search, const Deadline& deadline);
@@ -175,9 +175,6 @@ class CbsSolverBase : public Solver {
   void declareIcbsParams();
   /// Their values (throws std::invalid_argument on a bad value); defined in icbs.cpp.
   CbsOptions icbsOptions() const;
-
- private:
-  std::unique_ptr<CbsSearch> last_;
 };
 
 /// The registered solver "cbs".

@@ -116,9 +116,16 @@ class JointMddSearch {
   std::vector<std::set<std::vector<VertexId>>> seen_;  // per time, joint positions expanded
 };
 
-}  // namespace
+// What one ICTS run builds and the solver keeps after it (Solver::keep).
+struct IctsMemory {
+  DistanceTable distances;
+  std::map<std::pair<int, int>, Mdd> mdds;  // (agent, cost)
+  std::deque<std::vector<int>> open;        // the cost vectors to try
+  std::set<std::vector<int>> queued;        // every cost vector queued so far
+};
 
-SolveResult solveIcts(const Problem& problem, const Deadline& deadline, bool pairwisePruning) {
+SolveResult runIcts(const Problem& problem, const Deadline& deadline, bool pairwisePruning,
+                    IctsMemory& memory) {
   SolveStats stats;
   auto finish = [&](SolveResult r) {
     r.stats = stats;
@@ -133,11 +140,13 @@ SolveResult solveIcts(const Problem& problem, const Deadline& deadline, bool pai
   StepGraph graph(problem.g());
   std::vector<VertexId> goals;
   for (const Agent& a : problem.agents) goals.push_back(a.goal);
-  DistanceTable distances(graph, goals);
-  if (std::string why = provablyInfeasible(problem, distances); !why.empty())
+  DistanceTable& distances = memory.distances;
+  distances = DistanceTable(graph, goals, deadline);
+  if (!distances.complete()) return finish(failure(SolveStatus::Timeout, "time limit reached"));
+  if (std::string why = provablyInfeasible(problem, graph, distances, deadline); !why.empty())
     return finish(failure(SolveStatus::Infeasible, why));
   ConstraintTable none(problem.g().numVertices());
-  std::map<std::pair<int, int>, Mdd> mdds;  // (agent, cost)
+  std::map<std::pair<int, int>, Mdd>& mdds = memory.mdds;
   auto mddOf = [&](int i, int c) -> const Mdd& {
     auto it = mdds.find({i, c});
     if (it == mdds.end())
@@ -151,8 +160,10 @@ SolveResult solveIcts(const Problem& problem, const Deadline& deadline, bool pai
   for (int i = 0; i < n; ++i) root[i] = distances.steps(i, problem.agents[i].start);
   // Breadth-first over the tree: every child adds one to one agent's cost, so the queue is
   // ordered by sum of costs; `queued` keeps each vector once.
-  std::deque<std::vector<int>> open{root};
-  std::set<std::vector<int>> queued{root};
+  std::deque<std::vector<int>>& open = memory.open;
+  std::set<std::vector<int>>& queued = memory.queued;
+  open.assign(1, root);
+  queued = {root};
   while (!open.empty()) {
     if (deadline.expired()) return finish(failure(SolveStatus::Timeout, "time limit reached"));
     const std::vector<int> costs = open.front();
@@ -161,6 +172,8 @@ SolveResult solveIcts(const Problem& problem, const Deadline& deadline, bool pai
     std::vector<const Mdd*> m;
     bool possible = true;
     for (int i = 0; i < n && possible; ++i) {
+      if (deadline.expired())  // an MDD on a large map takes a while: checked before each
+        return finish(failure(SolveStatus::Timeout, "time limit reached"));
       m.push_back(&mddOf(i, costs[i]));
       possible = !m.back()->levels.empty();
     }
@@ -196,6 +209,13 @@ SolveResult solveIcts(const Problem& problem, const Deadline& deadline, bool pai
   return finish(failure(SolveStatus::Infeasible, "no cost vector has a plan"));
 }
 
+}  // namespace
+
+SolveResult solveIcts(const Problem& problem, const Deadline& deadline, bool pairwisePruning) {
+  IctsMemory memory;
+  return runIcts(problem, deadline, pairwisePruning, memory);
+}
+
 IctsSolver::IctsSolver() {
   declareParam("pairwise", "on", "prune cost vectors whose MDDs of two agents conflict");
 }
@@ -209,7 +229,8 @@ std::string IctsSolver::description() const {
 SolveResult IctsSolver::solve(const Problem& problem, const Deadline& deadline) {
   if (std::string why = refuseLargeAgents(problem, "icts"); !why.empty())
     return refusal(std::move(why));
-  return solveIcts(problem, deadline, boolParam("pairwise"));
+  const bool pairwise = boolParam("pairwise");
+  return runIcts(problem, deadline, pairwise, keep(std::make_unique<IctsMemory>()));
 }
 
 void registerIcts() {

@@ -16,14 +16,18 @@ namespace {
 
 constexpr int kFar = std::numeric_limits<int>::max() / 4;
 
-// Steps to `goal` from every vertex: a plain breadth-first search on reversed edges.
-std::vector<int> bfsTo(const Graph& g, VertexId goal) {
-  const int nv = g.numVertices();
-  std::vector<std::vector<VertexId>> in(nv);
-  for (VertexId u = 0; u < nv; ++u)
+// Per vertex, the vertices with an edge into it (self-loops left out).
+std::vector<std::vector<VertexId>> inNeighbours(const Graph& g) {
+  std::vector<std::vector<VertexId>> in(g.numVertices());
+  for (VertexId u = 0; u < g.numVertices(); ++u)
     for (const Edge& e : g.neighbors(u))
       if (e.to != u) in[e.to].push_back(u);
-  std::vector<int> d(nv, kFar);
+  return in;
+}
+
+// Steps to `goal` from every vertex: a plain breadth-first search on reversed edges.
+std::vector<int> bfsTo(const std::vector<std::vector<VertexId>>& in, VertexId goal) {
+  std::vector<int> d(in.size(), kFar);
   std::vector<VertexId> queue{goal};
   d[goal] = 0;
   for (size_t k = 0; k < queue.size(); ++k)
@@ -43,7 +47,6 @@ struct Joint {
 class JointSearch {
  public:
   JointSearch(const Problem& p) : p_(p), n_(p.numAgents()), nv_(p.g().numVertices()) {
-    for (const Agent& a : p.agents) dist_.push_back(bfsTo(p.g(), a.goal));
     const ConflictSet& f = p.rules.forbidden;
     vertex_ = f.forbids(ConflictKind::Vertex);
     edge_ = f.forbids(ConflictKind::Edge);
@@ -148,8 +151,10 @@ class JointSearch {
   }
 
   // Every joint successor of s: each unfinished agent finishes (at its target), waits or moves.
+  // With many agents one state has millions of successors: the deadline is checked every
+  // 1024 of them, and false returned when it expired.
   template <class F>
-  void forEachSuccessor(const Joint& s, F&& visit) const {
+  bool forEachSuccessor(const Joint& s, const Deadline& deadline, F&& visit) const {
     // option -2: finish, -1: wait, k >= 0: k-th out-neighbour
     std::vector<std::vector<int>> options(n_);
     for (int i = 0; i < n_; ++i) {
@@ -166,7 +171,8 @@ class JointSearch {
     std::vector<int> pick(n_, 0);
     Joint next;
     std::vector<char> moving(n_);
-    while (true) {
+    for (long long k = 1;; ++k) {
+      if ((k & 1023) == 0 && deadline.expired()) return false;
       next = s;
       for (int i = 0; i < n_; ++i) {
         const int o = options[i][pick[i]];
@@ -177,7 +183,7 @@ class JointSearch {
       if (stepAllowed(s, next, moving)) visit(next, stepCost(next, moving));
       int i = 0;
       while (i < n_ && ++pick[i] == static_cast<int>(options[i].size())) pick[i++] = 0;
-      if (i == n_) break;
+      if (i == n_) return true;
     }
   }
 
@@ -190,45 +196,43 @@ class JointSearch {
       return r;
     };
     if (!encodable()) return finish(SolveStatus::Error, "joint-astar: instance too large");
+    const std::vector<std::vector<VertexId>> in = inNeighbours(p_.g());
+    for (const Agent& a : p_.agents) {
+      if (deadline.expired()) return finish(SolveStatus::Timeout, "time limit reached");
+      dist_.push_back(bfsTo(in, a.goal));
+    }
     Joint start;
     for (const Agent& a : p_.agents) start.pos.push_back(a.start);
     if (!startValid(start) || heuristic(start) >= kFar)
       return finish(SolveStatus::Infeasible, "joint-astar: no plan exists");
-    struct Info {
-      long long g;
-      uint64_t parent;
-      bool closed;
-    };
-    std::unordered_map<uint64_t, Info> info;
-    using Item = std::pair<std::pair<long long, long long>, uint64_t>;  // ((f, -g), key)
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
     const uint64_t startKey = encode(start);
-    info[startKey] = {0, startKey, false};
-    open.push({{heuristic(start), 0}, startKey});
+    info_[startKey] = {0, startKey, false};
+    open_.push({{heuristic(start), 0}, startKey});
     const unsigned all = n_ == 0 ? 0 : (n_ >= 32 ? ~0u : (1u << n_) - 1);
-    while (!open.empty()) {
-      const uint64_t key = open.top().second;
-      open.pop();
-      Info& cur = info[key];
+    while (!open_.empty()) {
+      const uint64_t key = open_.top().second;
+      open_.pop();
+      Info& cur = info_[key];
       if (cur.closed) continue;
       cur.closed = true;
       ++r.stats.expanded;
       if ((r.stats.expanded & 1023) == 0 && deadline.expired())
         return finish(SolveStatus::Timeout, "time limit reached");
       const Joint s = decode(key);
-      if (s.done == all) return reconstruct(r, info, key, startKey, deadline);
+      if (s.done == all) return reconstruct(r, info_, key, startKey, deadline);
       const long long g = cur.g;
-      forEachSuccessor(s, [&](const Joint& next, int cost) {
+      const bool inTime = forEachSuccessor(s, deadline, [&](const Joint& next, int cost) {
         const int h = heuristic(next);
         if (h >= kFar) return;
         const uint64_t nk = encode(next);
-        auto it = info.find(nk);
-        if (it != info.end() && (it->second.closed || it->second.g <= g + cost)) return;
-        info[nk] = {g + cost, key, false};
+        auto it = info_.find(nk);
+        if (it != info_.end() && (it->second.closed || it->second.g <= g + cost)) return;
+        info_[nk] = {g + cost, key, false};
         ++r.stats.generated;
-        open.push({{g + cost + h, -(g + cost)}, nk});
+        open_.push({{g + cost + h, -(g + cost)}, nk});
       });
-      if (static_cast<long long>(info.size()) > maxStates)
+      if (!inTime) return finish(SolveStatus::Timeout, "time limit reached");
+      if (static_cast<long long>(info_.size()) > maxStates)
         return finish(SolveStatus::Error, "joint-astar: joint state space too large");
     }
     return finish(SolveStatus::Infeasible, "joint-astar: no plan exists");
@@ -266,13 +270,27 @@ class JointSearch {
   int n_, nv_;
   std::vector<std::vector<int>> dist_;
   bool vertex_, edge_, swapping_, following_, cycle_, stay_;
+  // The search: per joint state its cost, parent and whether closed; the open list.
+  struct Info {
+    long long g;
+    uint64_t parent;
+    bool closed;
+  };
+  std::unordered_map<uint64_t, Info> info_;
+  using Item = std::pair<std::pair<long long, long long>, uint64_t>;  // ((f, -g), key)
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open_;
 };
+
+// Why the discrete joint search cannot take `problem`, or "".
+std::string jointRefusal(const Problem& problem) {
+  if (std::string bad = discreteAgentsRefusal(problem); !bad.empty()) return "joint-astar: " + bad;
+  return "";
+}
 
 }  // namespace
 
 SolveResult solveJointState(const Problem& problem, const Deadline& deadline, long long maxStates) {
-  if (std::string bad = discreteAgentsRefusal(problem); !bad.empty())
-    return refusal("joint-astar: " + bad);
+  if (std::string why = jointRefusal(problem); !why.empty()) return refusal(std::move(why));
   JointSearch search(problem);
   return search.run(deadline, maxStates);
 }
@@ -284,7 +302,9 @@ JointStateSolver::JointStateSolver() {
 SolveResult JointStateSolver::solve(const Problem& problem, const Deadline& deadline) {
   if (std::string why = refuseLargeAgents(problem, "joint-astar"); !why.empty())
     return refusal(std::move(why));
-  return solveJointState(problem, deadline, static_cast<long long>(doubleParam("max_states")));
+  const auto maxStates = static_cast<long long>(doubleParam("max_states"));
+  if (std::string bad = jointRefusal(problem); !bad.empty()) return refusal(std::move(bad));
+  return keep(std::make_unique<JointSearch>(problem)).run(deadline, maxStates);
 }
 
 void registerJointState() {

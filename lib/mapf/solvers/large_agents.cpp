@@ -129,14 +129,16 @@ std::string refuseLargeAgents(const Problem& problem, const std::string& solver)
                   "or pp (4-neighbour grids) or ccbs for large agents";
 }
 
-std::unique_ptr<FootprintTable> makeFootprintTable(const Problem& problem) {
-  return std::make_unique<FootprintTable>(problem, makeFootprintGeometry(problem));
+std::unique_ptr<FootprintTable> makeFootprintTable(const Problem& problem,
+                                                   const Deadline& deadline) {
+  return std::make_unique<FootprintTable>(problem, makeFootprintGeometry(problem), deadline);
 }
 
 std::vector<std::vector<int>> footprintDistances(const Problem& problem,
-                                                 const FootprintTable& table) {
+                                                 const FootprintTable& table,
+                                                 const Deadline& deadline) {
   std::vector<std::vector<int>> d;
-  for (int i = 0; i < problem.numAgents(); ++i)
+  for (int i = 0; i < problem.numAgents() && !deadline.expired(); ++i)
     d.push_back(stepsToTarget(table.usableGraph(table.footprintOf(i)), problem.agents[i].goal));
   return d;
 }

@@ -55,12 +55,16 @@ std::string largeAgentsUnsupported(const Problem& problem, const std::string& so
 std::string refuseLargeAgents(const Problem& problem, const std::string& solver);
 
 /// The footprint table of a grid problem's agents; throws std::invalid_argument when the
-/// geometry cannot be built (a shape without the geometry module, a 3D shape).
-std::unique_ptr<FootprintTable> makeFootprintTable(const Problem& problem);
+/// geometry cannot be built (a shape without the geometry module, a 3D shape). Stops early
+/// (an incomplete table, not to be used) when `deadline` expires.
+std::unique_ptr<FootprintTable> makeFootprintTable(const Problem& problem,
+                                                   const Deadline& deadline = Deadline::never());
 
-/// Per agent: steps from every vertex to its target in its footprint's usable subgraph.
+/// Per agent: steps from every vertex to its target in its footprint's usable subgraph
+/// (fewer tables when `deadline` expires first).
 std::vector<std::vector<int>> footprintDistances(const Problem& problem,
-                                                 const FootprintTable& table);
+                                                 const FootprintTable& table,
+                                                 const Deadline& deadline = Deadline::never());
 
 /// Why no plan exists, evident without search, or "": a source or target the agent's shape
 /// cannot rest at, a target unreachable in the usable subgraph, two sources whose shapes

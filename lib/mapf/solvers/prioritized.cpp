@@ -61,11 +61,12 @@ SolveResult planLargeAgents(const Problem& problem, const std::vector<int>& orde
     return finish(SolveStatus::Error, why);
   std::unique_ptr<FootprintTable> footprints;
   try {
-    footprints = makeFootprintTable(problem);
+    footprints = makeFootprintTable(problem, deadline);
   } catch (const std::invalid_argument& e) {
     return finish(SolveStatus::Error, std::string("pp: ") + e.what());
   }
-  const std::vector<std::vector<int>> steps = footprintDistances(problem, *footprints);
+  const std::vector<std::vector<int>> steps = footprintDistances(problem, *footprints, deadline);
+  if (deadline.expired()) return finish(SolveStatus::Timeout, "time limit reached");
   if (std::string why = largeAgentsInfeasible(problem, *footprints, steps); !why.empty())
     return finish(SolveStatus::Infeasible, why);
   const int numFootprints = footprints->numFootprints();
@@ -121,8 +122,9 @@ SolveResult planPrioritized(const Problem& problem, const std::vector<int>& orde
   StepGraph graph(problem.g());
   std::vector<VertexId> goals;
   for (const Agent& a : problem.agents) goals.push_back(a.goal);
-  DistanceTable distances(graph, goals);
-  if (std::string why = provablyInfeasible(problem, distances); !why.empty())
+  DistanceTable distances(graph, goals, deadline);
+  if (!distances.complete()) return finish(SolveStatus::Timeout, "time limit reached");
+  if (std::string why = provablyInfeasible(problem, graph, distances, deadline); !why.empty())
     return finish(SolveStatus::Infeasible, why);
 
   // With following forbidden no agent enters a vertex just left, so no cycle can close.

@@ -10,6 +10,7 @@ const char* statusName(SolveStatus s) {
     case SolveStatus::Timeout: return "timeout";
     case SolveStatus::Infeasible: return "infeasible";
     case SolveStatus::Error: return "error";
+    case SolveStatus::OutOfMemory: return "out_of_memory";
   }
   return "error";
 }
@@ -52,6 +53,16 @@ double Solver::doubleParam(const std::string& name) const {
   } catch (const std::exception&) {
   }
   throw std::invalid_argument("parameter " + name + " must be a number, not '" + v + "'");
+}
+
+SolveResult runSolver(Solver& solver, const Problem& problem, const Deadline& deadline) {
+  SolveResult result = solver.solve(problem, deadline);
+  if (result.stats.runtimeSeconds <= 0) result.stats.runtimeSeconds = deadline.elapsedSeconds();
+  if (result.status == SolveStatus::Timeout && deadline.outOfMemory()) {
+    result.status = SolveStatus::OutOfMemory;
+    result.message = "memory limit reached";
+  }
+  return result;
 }
 
 namespace {

@@ -21,8 +21,9 @@ enum class SolveStatus {
   Timeout,     ///< the time limit (or a cancellation) stopped the search
   Infeasible,  ///< the solver proved that no plan exists
   Error,       ///< the solver refused the problem or failed; SolveResult::message says why
+  OutOfMemory, ///< the memory limit (Deadline::withMemoryLimit) stopped the search
 };
-/// "solved", "timeout", "infeasible", "error".
+/// "solved", "timeout", "infeasible", "error", "out_of_memory".
 const char* statusName(SolveStatus s);
 
 /// Search effort of one run.
@@ -85,10 +86,28 @@ class Solver {
   /// A parameter read as a number.
   double doubleParam(const std::string& name) const;
 
+  /// Keeps a run's search state (`search`, returned) until the solver solves again or is
+  /// destroyed, freeing the previous one first. Freeing a large search (one allocation per
+  /// node) takes a noticeable time, which would push a solve call that timed out past its
+  /// deadline; this way it is paid outside the call (and the mapf tool skips it at exit).
+  template <class Search>
+  Search& keep(std::unique_ptr<Search> search) {
+    kept_.reset();
+    Search& s = *search;
+    kept_ = std::shared_ptr<Search>(std::move(search));
+    return s;
+  }
+
  private:
   std::vector<ParamSpec> specs_;
   std::map<std::string, std::string> values_;
+  std::shared_ptr<void> kept_;  // the last run's search state (keep)
 };
+
+/// Runs `solver` on `problem` until `deadline`, naming the limit that stopped it: a run that
+/// timed out because the deadline's memory budget was exceeded has status OutOfMemory (the
+/// solvers themselves only see an expired deadline). Sets the runtime when the solver did not.
+SolveResult runSolver(Solver& solver, const Problem& problem, const Deadline& deadline);
 
 /// Makes a new solver with default parameters.
 using SolverFactory = std::function<std::unique_ptr<Solver>()>;

@@ -1,13 +1,19 @@
 #pragma once
 // A termination condition for every search loop: a wall-clock time limit, optionally
-// combined with an external cancellation flag (OMPL's PlannerTerminationCondition idea).
+// combined with an external cancellation flag (OMPL's PlannerTerminationCondition idea) and
+// a memory budget (util/memory_budget.hpp). Searches check it in their main loops and in
+// their preprocessing (distance tables, MDDs, usable subgraphs), every so many iterations.
 #include <atomic>
 #include <chrono>
 #include <limits>
+#include <memory>
+
+#include <mapf/util/memory_budget.hpp>
 
 namespace mapf {
 
-/// When a search must stop: a wall-clock time limit and an optional cancellation flag.
+/// When a search must stop: a wall-clock time limit, an optional cancellation flag and an
+/// optional memory limit.
 class Deadline {
  public:
   using Clock = std::chrono::steady_clock;  ///< monotonic wall clock
@@ -27,11 +33,25 @@ class Deadline {
   /// A deadline that never expires.
   static Deadline never() { return in(0); }
 
-  /// Whether the time is up or the cancellation flag is set.
+  /// This deadline, also expiring once the process's resident memory exceeds `megabytes`
+  /// MiB (a non-positive or infinite value: no memory limit). Copies share the budget.
+  Deadline withMemoryLimit(double megabytes) const {
+    Deadline d = *this;
+    d.memory_.reset();
+    if (megabytes > 0 && megabytes < 1e15) d.memory_ = std::make_shared<MemoryBudget>(megabytes);
+    return d;
+  }
+
+  /// Whether the time is up, the cancellation flag is set or the memory budget is exceeded.
   bool expired() const {
     if (cancel_ && cancel_->load(std::memory_order_relaxed)) return true;
-    return end_ != Clock::time_point::max() && Clock::now() >= end_;
+    if (end_ == Clock::time_point::max() && !memory_) return false;
+    const Clock::time_point now = Clock::now();
+    if (memory_ && memory_->exceededAt(now)) return true;
+    return now >= end_;
   }
+  /// Whether the memory budget was found exceeded (then the search stopped for memory).
+  bool outOfMemory() const { return memory_ && memory_->exceeded(); }
   /// Seconds since the deadline was made.
   double elapsedSeconds() const {
     return std::chrono::duration<double>(Clock::now() - start_).count();
@@ -46,6 +66,7 @@ class Deadline {
   Clock::time_point start_{};
   Clock::time_point end_{Clock::time_point::max()};
   const std::atomic<bool>* cancel_ = nullptr;
+  std::shared_ptr<const MemoryBudget> memory_;
 };
 
 }  // namespace mapf
