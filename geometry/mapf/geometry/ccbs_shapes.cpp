@@ -7,6 +7,7 @@
 #include <string>
 
 #include <mapf/geometry/conflict_kinds.hpp>
+#include <mapf/geometry/grid_footprints.hpp>
 #include <mapf/continuous/agent_graph.hpp>
 #include <mapf/continuous/pair_geometry.hpp>
 #include <mapf/geometry/shape.hpp>
@@ -88,6 +89,9 @@ class ShapeGeometry : public PairGeometry {
     const Shape& s = shapes_[agent];
     const ShapePair& p = cells_.get(s, cell_);
     const Motion m{0, 1, Point{double(a.x), double(a.y), 0}, Point{double(b.x), double(b.y), 0}};
+    const Vec3 pa(a.x, a.y, 0), pb(b.x, b.y, 0);
+    if (reachesBeyondMap(map, pa.cwiseMin(pb) + s.aabbMin(), pa.cwiseMax(pb) + s.aabbMax()))
+      return false;
     // Cells the footprint can reach: within its bounding radius of the segment's box.
     const int reach = static_cast<int>(std::ceil(s.boundingRadius() + 0.5));
     for (int y = std::min(a.y, b.y) - reach; y <= std::max(a.y, b.y) + reach; ++y)

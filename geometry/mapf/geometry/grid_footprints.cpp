@@ -18,6 +18,15 @@ namespace {
 
 Motion unitStep(const StepMotion& m) { return Motion{0, 1, m.from, m.to}; }
 
+}  // namespace
+
+bool reachesBeyondMap(const GridMap& map, const Vec3& lo, const Vec3& hi) {
+  return lo.x() < -1.5 || lo.y() < -1.5 || hi.x() > map.width() + 0.5 ||
+         hi.y() > map.height() + 0.5;
+}
+
+namespace {
+
 class ShapeFootprints : public FootprintGeometry {
  public:
   explicit ShapeFootprints(const Problem& problem)
@@ -69,6 +78,7 @@ class ShapeFootprints : public FootprintGeometry {
     const Motion motion = a == b ? Motion::wait(p, 0, 1) : Motion::move(p, q, 0, 1);
     const Vec3 lo = toVec(p).cwiseMin(toVec(q)) + s.aabbMin();
     const Vec3 hi = toVec(p).cwiseMax(toVec(q)) + s.aabbMax();
+    if (reachesBeyondMap(map, lo, hi)) return false;
     for (int y = static_cast<int>(std::floor(lo.y() - 0.5));
          y <= static_cast<int>(std::ceil(hi.y() + 0.5)); ++y)
       for (int x = static_cast<int>(std::floor(lo.x() - 0.5));

@@ -15,6 +15,8 @@
 //   along the move), it collides with no blocked or outside cell's closed unit square.
 #include <memory>
 
+#include <mapf/geometry/vec.hpp>
+#include <mapf/model/grid_map.hpp>
 #include <mapf/model/problem.hpp>
 
 namespace mapf {
@@ -29,5 +31,11 @@ std::unique_ptr<FootprintGeometry> makeGridFootprints(const Problem& problem);
 
 /// Registers makeGridFootprints with lib/search (idempotent).
 void registerGridFootprints();
+
+/// Whether a convex shape whose (tight) bounding box, resting or swept, is [lo, hi] reaches
+/// past the ring of cells around `map`: then it overlaps cells outside the map, which count
+/// as blocked, so it is not clear there. Tested before the scan of the cells the box
+/// reaches, it also bounds that scan by the map, however large the shape.
+bool reachesBeyondMap(const GridMap& map, const Vec3& lo, const Vec3& hi);
 
 }  // namespace mapf::geometry

@@ -58,8 +58,20 @@ double segmentCellDistance(double x0, double y0, double x1, double y1, int cx, i
   return d;
 }
 
+namespace {
+
+// Distance from the centre of cell c (on the map) to the nearest cell outside the map, which
+// counts as blocked. A disc reaching farther is not clear; testing this first also keeps the
+// cell scans below within the map, however large the radius.
+double borderDistance(const GridMap& map, Cell c) {
+  return std::min({c.x + 0.5, map.width() - 0.5 - c.x, c.y + 0.5, map.height() - 0.5 - c.y});
+}
+
+}  // namespace
+
 bool discClear(const GridMap& map, Cell c, double r) {
   if (map.blocked(c.x, c.y)) return false;
+  if (borderDistance(map, c) < r - kOverlapTolerance) return false;
   const int reach = static_cast<int>(std::ceil(r + 0.5));
   for (int y = c.y - reach; y <= c.y + reach; ++y)
     for (int x = c.x - reach; x <= c.x + reach; ++x)
@@ -69,6 +81,8 @@ bool discClear(const GridMap& map, Cell c, double r) {
 }
 
 bool sweptDiscClear(const GridMap& map, Cell a, Cell b, double r) {
+  if (std::min(borderDistance(map, a), borderDistance(map, b)) < r - kOverlapTolerance)
+    return false;
   const int reach = static_cast<int>(std::ceil(r + 0.5));
   const int xlo = std::min(a.x, b.x) - reach, xhi = std::max(a.x, b.x) + reach;
   const int ylo = std::min(a.y, b.y) - reach, yhi = std::max(a.y, b.y) + reach;
@@ -80,7 +94,7 @@ bool sweptDiscClear(const GridMap& map, Cell a, Cell b, double r) {
   return true;
 }
 
-AgentGraph::AgentGraph(const Problem& problem, double radius)
+AgentGraph::AgentGraph(const Problem& problem, double radius, const Deadline& deadline)
     : AgentGraph(
           problem,
           [&problem, radius](Cell a, Cell b) {
@@ -88,21 +102,28 @@ AgentGraph::AgentGraph(const Problem& problem, double radius)
             const GridMap& map = problem.grid->map();
             return a == b ? discClear(map, a, radius) : sweptDiscClear(map, a, b, radius);
           },
-          radius) {}
+          radius, deadline) {}
 
 AgentGraph::AgentGraph(const Problem& problem, const std::function<bool(Cell, Cell)>& clear,
-                       double radius)
+                       double radius, const Deadline& deadline)
     : radius_(radius) {
   const Graph& g = problem.g();
   const int n = g.numVertices();
   const Grid* grid = problem.grid.get();
   vertexOk_.assign(n, 1);
+  // A large footprint's clear() scans many cells: the deadline is checked every 64 vertices;
+  // when it expires the graph is left without edges beyond (the caller reports the timeout).
+  bool stopped = false;
+  auto late = [&](VertexId v) {
+    return stopped || (stopped = (v & 63) == 0 && deadline.expired());
+  };
   if (grid)
-    for (VertexId v = 0; v < n; ++v) vertexOk_[v] = clear(grid->cellOf(v), grid->cellOf(v));
+    for (VertexId v = 0; v < n; ++v)
+      vertexOk_[v] = !late(v) && clear(grid->cellOf(v), grid->cellOf(v));
   offset_.assign(n + 1, 0);
   std::vector<int> inDegree(n + 1, 0);
   for (VertexId v = 0; v < n; ++v) {
-    if (vertexOk_[v])
+    if (vertexOk_[v] && !late(v))
       for (const Edge& e : g.neighbors(v)) {
         if (!vertexOk_[e.to]) continue;
         if (grid && !clear(grid->cellOf(v), grid->cellOf(e.to))) continue;
@@ -127,6 +148,7 @@ AgentGraph::AgentGraph(const Problem& problem, const std::function<bool(Cell, Ce
 }
 
 std::vector<double> AgentGraph::distancesTo(VertexId goal) const {
+  // (One Dijkstra search; callers building many check their deadline between them.)
   std::vector<double> dist(numVertices(), kInf);
   if (goal < 0 || goal >= numVertices() || !usable(goal)) return dist;
   using Item = std::pair<double, int>;

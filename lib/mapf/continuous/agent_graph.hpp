@@ -9,18 +9,20 @@
 #include <vector>
 
 #include <mapf/model/problem.hpp>
+#include <mapf/util/deadline.hpp>
 
 namespace mapf {
 
 class AgentGraph {
  public:
-  /// The usable subgraph of `problem` for agents of radius `radius`.
-  AgentGraph(const Problem& problem, double radius);
+  /// The usable subgraph of `problem` for agents of radius `radius`. When `deadline` expires
+  /// while it is built, the graph is incomplete: the caller must check the deadline.
+  AgentGraph(const Problem& problem, double radius, const Deadline& deadline = Deadline::never());
   /// Grids: the subgraph whose vertices v have clear(cell(v), cell(v)) and whose edges u-v
   /// have clear(cell(u), cell(v)) (a footprint resting, and swept along the edge); roadmaps:
-  /// every vertex and edge. `radius` is only reported by radius().
+  /// every vertex and edge. `radius` is only reported by radius(). `deadline` as above.
   AgentGraph(const Problem& problem, const std::function<bool(Cell, Cell)>& clear,
-             double radius);
+             double radius, const Deadline& deadline = Deadline::never());
 
   int numVertices() const { return static_cast<int>(vertexOk_.size()); }
   bool usable(VertexId v) const { return vertexOk_[v] != 0; }

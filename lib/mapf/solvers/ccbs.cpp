@@ -514,6 +514,12 @@ bool CcbsSearch::overlapAt(int a, VertexId pa, int b, VertexId pb) const {
 SolveResult CcbsSearch::run() {
   SolveResult res;
   const Graph& g = problem_.g();
+  auto timeout = [&] {
+    res.status = SolveStatus::Timeout;
+    res.message = "time limit reached";
+    res.stats = stats_;
+    return res;
+  };
   if (!buildGeometry(res.message)) {
     res.status = SolveStatus::Error;
     return res;
@@ -541,12 +547,13 @@ SolveResult CcbsSearch::run() {
         const GridMap* map = problem_.grid ? &problem_.grid->map() : nullptr;
         graphs_.push_back(std::make_unique<AgentGraph>(
             problem_, [&geo, map, a](Cell u, Cell v) { return geo.footprintClear(a, *map, u, v); },
-            radius(a)));
+            radius(a), deadline_));
       } else {
-        graphs_.push_back(std::make_unique<AgentGraph>(problem_, radius(a)));
+        graphs_.push_back(std::make_unique<AgentGraph>(problem_, radius(a), deadline_));
       }
       sipps_.push_back(std::make_unique<Sipp>(*graphs_.back()));
     }
+    if (deadline_.expired()) return timeout();  // one Dijkstra search (or subgraph) per agent
     const Agent& ag = problem_.agents[a];
     dist_.push_back(graphs_[graphOf_[a]]->distancesTo(ag.goal));
     if (!(dist_[a][ag.start] < kInf)) {
@@ -559,6 +566,7 @@ SolveResult CcbsSearch::run() {
   // Overlapping sources collide at t = 0; overlapping targets collide forever.
   for (int a = 0; a < n_; ++a)
     for (int b = a + 1; b < n_; ++b) {
+      if (b == a + 1 && deadline_.expired()) return timeout();  // once per agent a
       const Agent &A = problem_.agents[a], &B = problem_.agents[b];
       if (A.start == B.start || overlapAt(a, A.start, b, B.start)) {
         res.status = SolveStatus::Infeasible;
@@ -578,11 +586,7 @@ SolveResult CcbsSearch::run() {
   rootCosts_.resize(n_);
   for (int a = 0; a < n_; ++a) {
     SippResult r = lowLevel(a, {});
-    if (timedOut_) {
-      res.status = SolveStatus::Timeout;
-      res.message = "time limit reached";
-      return res;
-    }
+    if (timedOut_) return timeout();
     if (r.status != SippResult::Status::Found) {
       res.status = SolveStatus::Infeasible;
       res.message = "agent " + std::to_string(a) + " has no path";
@@ -597,10 +601,12 @@ SolveResult CcbsSearch::run() {
     root.lb = root.cost;
     std::vector<const TimedPath*> paths(n_);
     for (int a = 0; a < n_; ++a) paths[a] = &rootPaths_[a];
-    for (int a = 0; a < n_; ++a)
+    for (int a = 0; a < n_; ++a) {
+      if (deadline_.expired()) return timeout();  // n - 1 - a pair tests per agent
       for (int b = a + 1; b < n_; ++b)
         if (auto c = firstConflict(a, *paths[a], b, *paths[b], g, detection()))
           root.conflicts.push_back(entryOf(*c, *paths[a], *paths[b]));
+    }
     open_.push({root.lb, static_cast<int>(root.conflicts.size()), 0});
     nodes_.push_back(std::move(root));
     ++stats_.generated;
@@ -806,8 +812,7 @@ class CcbsSolver : public Solver {
       return res;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    CcbsSearch search(problem, o, deadline);
-    res = search.run();
+    res = keep(std::make_unique<CcbsSearch>(problem, o, deadline)).run();
     res.stats.runtimeSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;
