@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <tuple>
 
+#include <mapf/io/input_file.hpp>
 #include <mapf/util/input_error.hpp>
 
 namespace mapf::bench {
@@ -153,8 +155,7 @@ std::string formatRow(const BenchRow& r) {
 }
 
 std::vector<BenchRow> readBenchCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open file");
+  std::istringstream in(readInputFile(path));
   std::vector<BenchRow> rows;
   std::string line;
   int lineNo = 0;

@@ -7,6 +7,7 @@
 #include "bench.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
+#include "process_exit.hpp"
 #include <mapf/util/input_error.hpp>
 #ifdef MAPF_HAVE_GEOMETRY
 #include <mapf/geometry/register.hpp>
@@ -44,9 +45,7 @@ int dispatch(const std::string& cmd, int argc, char** argv) {
   return 2;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   if (argc < 2) {
     std::cerr << kUsage;
     return 2;
@@ -66,3 +65,9 @@ int main(int argc, char** argv) {
   }
   return 2;
 }
+
+}  // namespace
+
+// The output is written when run() returns: the process ends without freeing what the
+// command built (tools/process_exit.hpp).
+int main(int argc, char** argv) { mapf::cli::exitWithoutCleanup(run(argc, argv)); }

@@ -1,5 +1,6 @@
 // mapf solve: load a problem, run a solver under a time limit, print a summary or a JSON
 // stats object, write the plan.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include <mapf/io/plan_io.hpp>
 #include "json_out.hpp"
 #include "problem_options.hpp"
+#include "process_exit.hpp"
 #include <mapf/solvers/builtin_solvers.hpp>
 #include <mapf/solvers/solver.hpp>
 #include <mapf/util/input_error.hpp>
@@ -20,15 +22,18 @@ namespace mapf::cli {
 namespace {
 
 std::string solveHelp() {
-  std::string h = R"(usage: mapf solve PROBLEM [--solver NAME] [--time-limit SEC] [--plan OUT] [--stats-json]
+  std::string h = R"(usage: mapf solve PROBLEM [--solver NAME] [--time-limit SEC] [--memory-limit MB] [--plan OUT] [--stats-json]
 
 Solves a MAPF problem and writes its plan.
 
 )" + problemOptionsHelp() +
                   R"(Solving:
   -s, --solver NAME        solver (default cbs; ccbs with --ccbs-map); see the list below
-  -t, --time-limit SEC     wall-clock limit (default 60); the solver stops and
-                           reports status "timeout"
+  -t, --time-limit SEC     wall-clock limit (default 60), preprocessing included; the
+                           solver stops and reports status "timeout"
+      --memory-limit MB    resident memory limit of the process in MiB (default
+                           unlimited); a solver that exceeds it stops and reports
+                           status "out_of_memory"
       --param KEY=VALUE    a solver parameter (repeatable); see the list below
   -o, --plan OUT           write the plan to OUT: JSON (default), or the LaCAM /
                            mapf-visualizer text format when OUT ends in .txt or
@@ -37,7 +42,10 @@ Solves a MAPF problem and writes its plan.
       --ccbs-log OUT.xml   also write the plan as a Continuous-CBS log (continuous plans)
       --stats-json         print one JSON object on stdout: solved, status, soc,
                            makespan, fuel, runtime_s, expanded, generated, ...
-Exit status: 0 solved, 1 not solved (timeout, infeasible, solver error), 2 bad input.
+Status: solved, timeout, infeasible (the solver proved that no plan exists), error (the
+solver refused the problem or failed; the message says why), out_of_memory.
+Exit status: 0 solved, 1 not solved (timeout, infeasible, solver error, out of memory),
+2 bad input.
 
 Solvers:
 )";
@@ -156,6 +164,7 @@ int runSolve(int argc, char** argv, int first) {
   declareProblemOptions(args);
   args.option("--solver", "-s");
   args.option("--time-limit", "-t");
+  args.option("--memory-limit");
   args.option("--param");
   args.option("--plan", "-o");
   args.option("--plan-format");
@@ -177,10 +186,13 @@ int runSolve(int argc, char** argv, int first) {
   if (!args.has("--time-limit"))
     if (auto t = ccbsConfigTimeLimit(args)) timeLimit = *t;
   if (!(timeLimit > 0)) throw UsageError("--time-limit must be > 0 seconds");
+  const double memoryLimit = args.doubleOr("--memory-limit", 0);
+  if (args.has("--memory-limit") && !(memoryLimit > 0 && std::isfinite(memoryLimit)))
+    throw UsageError("--memory-limit must be > 0 MB");
   registerBuiltinSolvers();
   // Continuous-CBS's files ask for continuous time: ccbs is their default solver.
   const std::string solverName = args.getOr("--solver", args.has("--ccbs-map") ? "ccbs" : "cbs");
-  auto solver = makeSolver(solverName);
+  std::shared_ptr<Solver> solver = makeSolver(solverName);
   if (!solver) throw UsageError("unknown solver '" + solverName + "' (see mapf solve --help)");
   applyCcbsConfig(*solver, args);
   applyParams(*solver, args);
@@ -192,9 +204,9 @@ int runSolve(int argc, char** argv, int first) {
   if (args.has("--ccbs-log")) checkOutputPath(*args.get("--ccbs-log"));
 
   const Problem problem = loadProblem(args);
-  const Deadline deadline = Deadline::in(timeLimit);
-  SolveResult result = solver->solve(problem, deadline);
-  if (result.stats.runtimeSeconds <= 0) result.stats.runtimeSeconds = deadline.elapsedSeconds();
+  const Deadline deadline = Deadline::in(timeLimit).withMemoryLimit(memoryLimit);
+  SolveResult result = runSolver(*solver, problem, deadline);
+  keepUntilExit(solver);  // its search is freed by the operating system, after the output
 
   if (result.status == SolveStatus::Solved) writeOutputs(args, problem, result, solverName);
   if (args.has("--stats-json")) {

@@ -29,13 +29,13 @@ std::unique_ptr<Solver> makeSolver(const std::string& name, const SolverParams& 
 }
 
 SolveResult solve(const Problem& problem, const std::string& solver, double timeLimitSeconds,
-                  const SolverParams& params) {
+                  const SolverParams& params, double memoryLimitMegabytes) {
   if (!(timeLimitSeconds > 0)) throw std::invalid_argument("the time limit must be > 0 seconds");
+  if (!(memoryLimitMegabytes >= 0))
+    throw std::invalid_argument("the memory limit must be >= 0 MB (0: unlimited)");
   auto s = makeSolver(solver, params);
-  const Deadline deadline = Deadline::in(timeLimitSeconds);
-  SolveResult result = s->solve(problem, deadline);
-  if (result.stats.runtimeSeconds <= 0) result.stats.runtimeSeconds = deadline.elapsedSeconds();
-  return result;
+  const Deadline deadline = Deadline::in(timeLimitSeconds).withMemoryLimit(memoryLimitMegabytes);
+  return runSolver(*s, problem, deadline);
 }
 
 }  // namespace mapf

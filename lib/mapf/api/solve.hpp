@@ -29,12 +29,15 @@ std::vector<SolverInfo> solvers();
 /// an unknown parameter or a bad value.
 std::unique_ptr<Solver> makeSolver(const std::string& name, const SolverParams& params);
 
-/// Solves `problem` with the named solver within `timeLimitSeconds` (> 0) of wall-clock time.
-/// The result's status says what happened (solved, timeout, infeasible, error with a message:
-/// e.g. the solver refuses a rule or agent it cannot honour). Throws std::invalid_argument for
-/// an unknown solver or parameter, or a time limit that is not > 0. Agents with shapes need
-/// the geometry module registered (mapf::geometry::registerShapedAgents()).
+/// Solves `problem` with the named solver within `timeLimitSeconds` (> 0) of wall-clock time
+/// (preprocessing included) and, when `memoryLimitMegabytes` > 0, within that much resident
+/// memory of the process (MiB; 0: unlimited). The result's status says what happened (solved,
+/// timeout, infeasible, out_of_memory, error with a message: e.g. the solver refuses a rule
+/// or agent it cannot honour). Throws std::invalid_argument for an unknown solver or
+/// parameter, a time limit that is not > 0 or a negative memory limit. Agents with shapes
+/// need the geometry module registered (mapf::geometry::registerShapedAgents()).
 SolveResult solve(const Problem& problem, const std::string& solver = "cbs",
-                  double timeLimitSeconds = 60, const SolverParams& params = {});
+                  double timeLimitSeconds = 60, const SolverParams& params = {},
+                  double memoryLimitMegabytes = 0);
 
 }  // namespace mapf

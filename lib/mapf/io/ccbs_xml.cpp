@@ -13,6 +13,7 @@
 #include <optional>
 
 #include <mapf/io/output_file.hpp>
+#include <mapf/io/input_file.hpp>
 #include <mapf/util/input_error.hpp>
 
 namespace mapf {
@@ -56,9 +57,9 @@ std::string text(const XMLElement* e) { return e->GetText() ? e->GetText() : "";
 
 // Loads a well-formed XML document or throws with tinyxml2's line and message.
 std::unique_ptr<XMLDocument> load(const std::string& path) {
-  if (!std::ifstream(path)) throw InputError(path, 0, "cannot open file");
+  const std::string content = readInputFile(path);
   auto doc = std::make_unique<XMLDocument>();
-  if (doc->LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+  if (doc->Parse(content.data(), content.size()) != tinyxml2::XML_SUCCESS)
     throw InputError(path, doc->ErrorLineNum(),
                      std::string("not well-formed XML: ") + doc->ErrorName());
   return doc;

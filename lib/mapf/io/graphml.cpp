@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include <mapf/io/input_file.hpp>
 #include <mapf/io/json.hpp>
 #include <mapf/io/output_file.hpp>
 #include <mapf/io/text_util.hpp>
@@ -37,9 +38,8 @@ class GraphMlReader {
 
   Graph read() {
     tinyxml2::XMLDocument doc;
-    const tinyxml2::XMLError err = doc.LoadFile(path_.c_str());
-    if (err == tinyxml2::XML_ERROR_FILE_NOT_FOUND || err == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED)
-      throw InputError(path_, 0, "cannot open file");
+    const std::string content = readInputFile(path_);
+    const tinyxml2::XMLError err = doc.Parse(content.data(), content.size());
     if (err != tinyxml2::XML_SUCCESS)
       throw InputError(path_, doc.ErrorLineNum(), std::string("malformed XML: ") + doc.ErrorName());
     const XMLElement* root = doc.RootElement();

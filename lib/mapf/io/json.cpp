@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <mapf/io/input_file.hpp>
 #include <mapf/util/input_error.hpp>
 
 namespace mapf::json {
@@ -431,14 +432,7 @@ Value parse(const std::string& text, const std::string& fileName) {
   return Parser(text, fileName).document();
 }
 
-std::string readTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "cannot read file");
-  return ss.str();
-}
+std::string readTextFile(const std::string& path) { return readInputFile(path); }
 
 Value parseFile(const std::string& path) { return parse(readTextFile(path), path); }
 

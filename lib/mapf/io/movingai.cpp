@@ -4,16 +4,15 @@
 #include <limits>
 #include <sstream>
 
+#include <mapf/io/input_file.hpp>
 #include <mapf/util/input_error.hpp>
 
 namespace mapf {
 
 namespace {
 
-std::ifstream openOrThrow(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open file");
-  return in;
+std::istringstream openText(const std::string& path) {
+  return std::istringstream(readInputFile(path));
 }
 
 void stripCarriageReturn(std::string& s) {
@@ -34,7 +33,7 @@ int parseHeaderInt(const std::string& path, int lineNo, const std::string& line,
 }  // namespace
 
 GridMap readMovingAiMap(const std::string& path) {
-  std::ifstream in = openOrThrow(path);
+  std::istringstream in = openText(path);
   std::string line;
   int lineNo = 0;
   int height = -1, width = -1;
@@ -101,7 +100,7 @@ GridMap readMovingAiMap(const std::string& path) {
 }
 
 std::vector<ScenarioTask> readMovingAiScenario(const std::string& path) {
-  std::ifstream in = openOrThrow(path);
+  std::istringstream in = openText(path);
   std::string line;
   int lineNo = 0;
   std::vector<ScenarioTask> tasks;

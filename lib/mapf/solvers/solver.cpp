@@ -1,5 +1,6 @@
 #include <mapf/solvers/solver.hpp>
 
+#include <cstdio>
 #include <stdexcept>
 
 namespace mapf {
@@ -59,8 +60,10 @@ SolveResult runSolver(Solver& solver, const Problem& problem, const Deadline& de
   SolveResult result = solver.solve(problem, deadline);
   if (result.stats.runtimeSeconds <= 0) result.stats.runtimeSeconds = deadline.elapsedSeconds();
   if (result.status == SolveStatus::Timeout && deadline.outOfMemory()) {
+    char limit[64];
+    std::snprintf(limit, sizeof limit, "%g", deadline.memoryLimitMegabytes());
     result.status = SolveStatus::OutOfMemory;
-    result.message = "memory limit reached";
+    result.message = std::string("memory limit of ") + limit + " MB reached";
   }
   return result;
 }

@@ -52,6 +52,10 @@ class Deadline {
   }
   /// Whether the memory budget was found exceeded (then the search stopped for memory).
   bool outOfMemory() const { return memory_ && memory_->exceeded(); }
+  /// The memory limit in MiB (infinite without one).
+  double memoryLimitMegabytes() const {
+    return memory_ ? memory_->megabytes() : std::numeric_limits<double>::infinity();
+  }
   /// Seconds since the deadline was made.
   double elapsedSeconds() const {
     return std::chrono::duration<double>(Clock::now() - start_).count();

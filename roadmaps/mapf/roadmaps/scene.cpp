@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include <mapf/io/input_file.hpp>
 #include <mapf/util/input_error.hpp>
 
 namespace mapf::roadmaps {
@@ -269,17 +270,13 @@ Scene parseScene(const std::string& text, const std::string& file, const std::st
 }
 
 Scene readScene(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open scene file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = readInputFile(path);
   const auto slash = path.find_last_of('/');
-  return parseScene(ss.str(), path, slash == std::string::npos ? "" : path.substr(0, slash));
+  return parseScene(text, path, slash == std::string::npos ? "" : path.substr(0, slash));
 }
 
 std::vector<Vec3> readObjVertices(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open mesh file");
+  std::istringstream in(readInputFile(path));
   std::vector<Vec3> out;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
