@@ -169,10 +169,12 @@ TEST(SolversCbs, SharedTargetUnderStayIsInfeasible) {
 }
 
 TEST(SolversCbs, TimeLimitOnAnUnsolvableInstance) {
-  // a swap in a corridor with swapping forbidden: no plan, but CBS cannot prove it
-  Problem p = test::gridProblem({"...."});
-  test::setAgent(p, 0, 1, 0, 2, 0);
-  test::setAgent(p, 1, 2, 0, 1, 0);
+  // Four agents reversing their order in a corridor with one side pocket: no plan (joint-astar
+  // exhausts the reachable joint states), but CBS cannot prove it: the corridor with the
+  // pocket is not a simple path, and its 38416 joint states are beyond the preflight's search.
+  Problem p = test::gridProblem({"......", "@@.@@@"});
+  for (int i = 0; i < 4; ++i) test::setAgent(p, i, i, 0, 5 - i, 0);
+  ASSERT_EQ(solveJointState(p, Deadline::in(10)).status, SolveStatus::Infeasible);
   const Deadline deadline = Deadline::in(0.2);
   const SolveResult r = cbsOn(p, 0.2);
   EXPECT_EQ(r.status, SolveStatus::Timeout);

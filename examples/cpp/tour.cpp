@@ -81,6 +81,7 @@ bool solveByName(const mapf::Problem& problem, const std::string& solver,
     case mapf::SolveStatus::Timeout:     // the time limit ran out
     case mapf::SolveStatus::Infeasible:  // the solver proved that no plan exists
     case mapf::SolveStatus::Error:       // it refused the problem (a rule, an agent kind)
+    case mapf::SolveStatus::OutOfMemory: // the memory limit ran out (mapf::solve's last argument)
       std::cout << solver << " on " << problem.mapName << ": "
                 << mapf::statusName(result.status) << ": " << result.message << "\n";
       return false;

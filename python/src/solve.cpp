@@ -49,10 +49,14 @@ SolverParams paramsFrom(const std::optional<py::dict>& params) {
 }
 
 Result solvePy(const Problem& problem, const std::string& solver,
-               const std::optional<double>& timeLimit, const std::optional<py::dict>& params) {
+               const std::optional<double>& timeLimit, const std::optional<py::dict>& params,
+               const std::optional<double>& memoryLimit) {
   const double seconds = timeLimit.value_or(std::numeric_limits<double>::infinity());
   if (!(seconds > 0))
     throw std::invalid_argument("time_limit must be > 0 seconds (or None for no limit)");
+  const double megabytes = memoryLimit.value_or(0);
+  if (memoryLimit && !(megabytes > 0))
+    throw std::invalid_argument("memory_limit_mb must be > 0 (or None for no limit)");
   // Everything the solver reads is copied first: no Python object is touched without the GIL,
   // and another thread may change `problem` meanwhile.
   const Problem copy = problem;
@@ -61,7 +65,7 @@ Result solvePy(const Problem& problem, const std::string& solver,
   Result out{{}, solver, copy.mapName, copy.scenName, copy.numAgents()};
   {
     py::gil_scoped_release release;
-    out.r = mapf::solve(copy, solver, seconds, values);
+    out.r = mapf::solve(copy, solver, seconds, values, megabytes);
   }
   return out;
 }
@@ -125,7 +129,8 @@ void bindSolve(py::module_& m) {
 
   py::class_<Result>(m, "Result", R"doc(
 What mapf.solve returns. The fields are those of `mapf solve --stats-json`:
-solved, status ("solved", "timeout", "infeasible" or "error"), solver, map, scen, agents,
+solved, status ("solved", "timeout", "infeasible", "error" or "out_of_memory"), solver, map,
+scen, agents,
 soc, makespan, fuel (None unless solved), runtime_s, expanded, generated,
 low_level_expanded, low_level_searches, message (why, when not solved; "" otherwise),
 and plan (a mapf.Plan, None unless solved).
@@ -133,7 +138,7 @@ and plan (a mapf.Plan, None unless solved).
       .def_property_readonly("solved", &Result::solved, "Whether a plan was found.")
       .def_property_readonly(
           "status", [](const Result& r) { return std::string(statusName(r.r.status)); },
-          "\"solved\", \"timeout\", \"infeasible\" or \"error\".")
+          "\"solved\", \"timeout\", \"infeasible\", \"error\" or \"out_of_memory\".")
       .def_readonly("solver", &Result::solver, "The solver's name.")
       .def_readonly("map", &Result::map, "The problem's map name.")
       .def_readonly("scen", &Result::scen, "The problem's scenario name.")
@@ -178,16 +183,18 @@ and plan (a mapf.Plan, None unless solved).
       .def("__repr__", &resultRepr);
 
   m.def("solve", &solvePy, "problem"_a, "solver"_a = "cbs", "time_limit"_a = 60.0,
-        "params"_a = py::none(),
+        "params"_a = py::none(), "memory_limit_mb"_a = py::none(),
         R"doc(
 Solves `problem` with the named solver (see mapf.solvers()) within `time_limit` seconds of
 wall-clock time (None: no limit), as `mapf solve --solver NAME -t SEC --param KEY=VALUE`.
+memory_limit_mb: a limit on the process's resident memory in MB (None: no limit), as
+`--memory-limit MB`; a solver that exceeds it stops with status "out_of_memory".
 
 params: a dict of solver parameters; values may be str, int, float or bool (True/False
 become "on"/"off"), e.g. {"rectangle": False, "suboptimality": 1.5}.
 Returns a mapf.Result; a timeout, an infeasible problem or a solver that refuses the
 problem's rules or agents is a status, not an exception. Raises ValueError for an unknown
-solver or parameter, a bad value or a time limit that is not > 0.
+solver or parameter, a bad value, or a time or memory limit that is not > 0.
 
 The GIL is released while the solver runs, so other Python threads keep running (solve
 works on a copy of the problem).

@@ -6,9 +6,11 @@ import mapf
 
 
 def test_the_main_thread_runs_during_a_solve():
-    # Two agents that must swap in a 1x2 corridor: no plan exists, and CBS searches until
-    # its time limit.
-    problem = mapf.Problem.from_grid([".."], [(0, 0), (1, 0)], [(1, 0), (0, 0)])
+    # Four agents reversing their order in a corridor with one side pocket: no plan exists,
+    # which CBS cannot prove (as it proves a swap in a 1x2 corridor), so it searches until its
+    # time limit.
+    problem = mapf.Problem.from_grid(["......", "@@.@@@"], [(0, 0), (1, 0), (2, 0), (3, 0)],
+                                     [(5, 0), (4, 0), (3, 0), (2, 0)])
     window = {}
 
     def solve():
