@@ -133,6 +133,7 @@ AgentGraph::AgentGraph(const Problem& problem, const std::function<bool(Cell, Ce
       }
     offset_[v + 1] = static_cast<int>(to_.size());
   }
+  complete_ = !stopped;
   // Reverse CSR.
   for (int v = 0; v < n; ++v) inDegree[v + 1] += inDegree[v];
   rOffset_ = inDegree;

@@ -16,7 +16,7 @@ namespace mapf {
 class AgentGraph {
  public:
   /// The usable subgraph of `problem` for agents of radius `radius`. When `deadline` expires
-  /// while it is built, the graph is incomplete: the caller must check the deadline.
+  /// while it is built, the graph is incomplete: the caller must check complete().
   AgentGraph(const Problem& problem, double radius, const Deadline& deadline = Deadline::never());
   /// Grids: the subgraph whose vertices v have clear(cell(v), cell(v)) and whose edges u-v
   /// have clear(cell(u), cell(v)) (a footprint resting, and swept along the edge); roadmaps:
@@ -25,6 +25,8 @@ class AgentGraph {
              double radius, const Deadline& deadline = Deadline::never());
 
   int numVertices() const { return static_cast<int>(vertexOk_.size()); }
+  /// Whether it was built whole (false when the deadline expired first).
+  bool complete() const { return complete_; }
   bool usable(VertexId v) const { return vertexOk_[v] != 0; }
   double radius() const { return radius_; }
 
@@ -40,6 +42,7 @@ class AgentGraph {
 
  private:
   double radius_;
+  bool complete_ = false;
   std::vector<char> vertexOk_;
   std::vector<int> offset_, to_;
   std::vector<double> weight_;

@@ -31,7 +31,7 @@ FootprintTable::FootprintTable(const Problem& problem, std::unique_ptr<Footprint
   const Graph& g = grid_.graph();
   const GridMap& map = grid_.map();
   // A clear() query of a large footprint sweeps many cells: the deadline is checked every 64
-  // vertices.
+  // vertices (and the table left incomplete when it expired).
   auto late = [&](VertexId v) { return (v & 63) == 0 && deadline.expired(); };
   for (int f = 0; f < numFootprints(); ++f) {
     std::vector<char> ok(g.numVertices(), 0);

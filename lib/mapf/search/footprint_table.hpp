@@ -34,11 +34,13 @@ class FootprintTable {
  public:
   /// `problem` must be on a grid; `geometry` gives its agents' footprints. When `deadline`
   /// expires while the usable subgraphs are built, the table is incomplete (some footprints
-  /// have no usable graph): the caller must check the deadline before using it.
+  /// have no usable graph): the caller must check complete() before using it.
   FootprintTable(const Problem& problem, std::unique_ptr<FootprintGeometry> geometry,
                  const Deadline& deadline = Deadline::never());
 
   const Grid& grid() const { return grid_; }
+  /// Whether every footprint's usable subgraph was built (false when the deadline expired).
+  bool complete() const { return static_cast<int>(usable_.size()) == numFootprints(); }
   const FootprintGeometry& geometry() const { return *geometry_; }
   int numFootprints() const { return geometry_->numFootprints(); }
   int footprintOf(int agent) const { return geometry_->footprintOf(agent); }

@@ -332,7 +332,8 @@ SolveResult CbsSearch::run(const Deadline& deadline) {
   // The per-agent distance tables (the low level's heuristics), within the time limit.
   distances_ = DistanceTable(graph_, goalsOf(problem_), deadline);
   if (footprints_) footprintSteps_ = footprintDistances(problem_, *footprints_, deadline);
-  if (deadline.expired()) return finish(failure(SolveStatus::Timeout, "time limit reached"));
+  if (!distances_.complete() || (footprints_ && static_cast<int>(footprintSteps_.size()) < n))
+    return finish(failure(SolveStatus::Timeout, "time limit reached"));
   if (std::string why = provablyInfeasible(problem_, graph_, distances_, deadline); !why.empty())
     return finish(failure(SolveStatus::Infeasible, why));
   if (footprints_)
@@ -510,7 +511,7 @@ SolveResult CbsSolver::solve(const Problem& problem, const Deadline& deadline) {
     } catch (const std::invalid_argument& e) {
       return failure(SolveStatus::Error, std::string("cbs: ") + e.what());
     }
-    if (deadline.expired()) return failure(SolveStatus::Timeout, "time limit reached");
+    if (!footprints->complete()) return failure(SolveStatus::Timeout, "time limit reached");
   }
   return keepSearch(std::make_unique<CbsSearch>(problem, options, std::move(footprints)),
                     deadline);

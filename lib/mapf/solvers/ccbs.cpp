@@ -553,7 +553,8 @@ SolveResult CcbsSearch::run() {
       }
       sipps_.push_back(std::make_unique<Sipp>(*graphs_.back()));
     }
-    if (deadline_.expired()) return timeout();  // one Dijkstra search (or subgraph) per agent
+    // one Dijkstra search (or subgraph) per agent
+    if (!graphs_[graphOf_[a]]->complete() || deadline_.expired()) return timeout();
     const Agent& ag = problem_.agents[a];
     dist_.push_back(graphs_[graphOf_[a]]->distancesTo(ag.goal));
     if (!(dist_[a][ag.start] < kInf)) {

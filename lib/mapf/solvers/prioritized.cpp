@@ -65,8 +65,10 @@ SolveResult planLargeAgents(const Problem& problem, const std::vector<int>& orde
   } catch (const std::invalid_argument& e) {
     return finish(SolveStatus::Error, std::string("pp: ") + e.what());
   }
+  if (!footprints->complete()) return finish(SolveStatus::Timeout, "time limit reached");
   const std::vector<std::vector<int>> steps = footprintDistances(problem, *footprints, deadline);
-  if (deadline.expired()) return finish(SolveStatus::Timeout, "time limit reached");
+  if (static_cast<int>(steps.size()) < problem.numAgents())
+    return finish(SolveStatus::Timeout, "time limit reached");
   if (std::string why = largeAgentsInfeasible(problem, *footprints, steps); !why.empty())
     return finish(SolveStatus::Infeasible, why);
   const int numFootprints = footprints->numFootprints();
