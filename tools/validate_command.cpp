@@ -79,12 +79,7 @@ int runValidate(int argc, char** argv, int first) {
     report.valid = false;
     report.errors = offGraph;
   }
-  if (const auto scene = sceneOption(args)) {
-    for (std::string& e : roadmaps::checkObstacles(*scene, problem, plan)) {
-      report.errors.push_back(std::move(e));
-      report.valid = false;
-    }
-  }
+  if (const auto scene = sceneOption(args)) roadmaps::appendObstacleContacts(report, *scene, problem, plan);
   if (args.has("--json"))
     std::cout << validationReportJson(report) << std::endl;
   else

@@ -120,15 +120,15 @@ std::shared_ptr<Problem> sceneProblem(const Scene& scene, const py::object& road
 
 ValidationReport validateInScene(const Scene& scene, const Problem& problem, const Plan& plan,
                                  bool continuous) {
-  ValidationReport report = validateReleased(problem, plan, continuous);
+  // Copies, so that no Python-owned object is read without the GIL.
+  const Scene s = scene;
   const Problem p = problem;
   const Plan copy = plan;
+  checkAgents(p);
+  ValidateOptions options;
+  options.continuous = continuous;
   py::gil_scoped_release release;
-  for (std::string& e : roadmaps::checkObstacles(scene, p.g(), copy)) {
-    report.errors.push_back(std::move(e));
-    report.valid = false;
-  }
-  return report;
+  return roadmaps::validateInScene(s, p, copy, options);
 }
 
 }  // namespace

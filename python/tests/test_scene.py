@@ -69,3 +69,18 @@ def test_bad_options_and_scenes(corridors, root, tmp_path):
     with pytest.raises(mapf.InputError) as caught:
         mapf.read_scene(bad)
     assert caught.value.file == str(bad) and caught.value.line == 4
+
+
+def test_the_obstacle_check_uses_the_problems_own_shapes(root):
+    # The plan of the warehouse scene's 0.25 discs is clear; as discs of radius 0.6 it is not.
+    scene = mapf.read_scene(root / "data/scenes/warehouse.yaml")
+    roadmap = mapf.build_roadmap(scene, planner="prm", vertices=200, seed=1)
+    problem = mapf.scene_problem(scene, roadmap)
+    result = mapf.solve(problem, "ccbs", 30)
+    assert result.solved, result.message
+    assert mapf.validate_in_scene(scene, problem, result.plan).valid
+    for agent in problem.agents:
+        agent.shape = "disc:0.6"
+    report = mapf.validate_in_scene(scene, problem, result.plan)
+    assert not report.valid
+    assert any("touches obstacle" in e for e in report.errors), report.errors

@@ -128,10 +128,6 @@ class CellSweep {
 
 }  // namespace
 
-bool anyShapedAgent(const Problem& problem) {
-  return std::any_of(problem.agents.begin(), problem.agents.end(), shaped);
-}
-
 Shape agentShape(const Agent& agent, int dimension) {
   if (shaped(agent)) return parseShapeSpec(agent.shape);
   if (agent.radius > 0) return dimension == 3 ? Shape::sphere(agent.radius) : Shape::disc(agent.radius);

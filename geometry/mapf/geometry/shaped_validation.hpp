@@ -33,9 +33,6 @@
 
 namespace mapf::geometry {
 
-/// Whether some agent of the problem has a shape (then validateShapedPlan is the validator).
-bool anyShapedAgent(const Problem& problem);
-
 /// The shape of an agent on a graph of this dimension: its Agent::shape, else a disc (2D) or
 /// sphere (3D) of its radius, else a point. Throws ShapeError for a bad shape text.
 Shape agentShape(const Agent& agent, int dimension);

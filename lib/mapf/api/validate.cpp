@@ -14,12 +14,6 @@ bool anySpeedOtherThanOne(const Problem& problem) {
     if (a.speed != 1) return true;
   return false;
 }
-
-bool anyShape(const Problem& problem) {
-  for (const Agent& a : problem.agents)
-    if (!a.shape.empty()) return true;
-  return false;
-}
 }  // namespace
 
 ValidationReport validate(const Problem& problem, const Plan& plan, const ValidateOptions& options) {
@@ -28,7 +22,7 @@ ValidationReport validate(const Problem& problem, const Plan& plan, const Valida
   // there (where each move must last its length / speed).
   if (discrete && !options.continuous && !anyLargeAgent(problem) && !anySpeedOtherThanOne(problem))
     return validateDiscretePlan(problem, *discrete);
-  if (!anyShape(problem)) return validateTimedPlan(problem, plan);
+  if (!anyShapedAgent(problem)) return validateTimedPlan(problem, plan);
   const ShapedValidator* shaped = shapedValidator();
   if (!shaped)
     throw std::invalid_argument(

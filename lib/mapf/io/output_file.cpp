@@ -93,20 +93,33 @@ void replaceAtomically(const std::string& given, const std::string& target, cons
   }
 }
 
+// What an output path names, once links are followed: nothing yet, a regular file, or
+// something else that exists (a device, a FIFO); a folder is refused here.
+struct OutputTarget {
+  std::string file;
+  bool exists = false;
+  struct stat st {};
+  bool regular() const { return !exists || S_ISREG(st.st_mode); }
+};
+
+OutputTarget locate(const std::string& path) {
+  if (path.empty()) throw InputError(path, 0, "an empty output path");
+  OutputTarget t;
+  t.file = resolved(path);
+  t.exists = ::stat(t.file.c_str(), &t.st) == 0;
+  if (t.exists && S_ISDIR(t.st.st_mode)) throw InputError(path, 0, "is a folder, not a file");
+  return t;
+}
+
 }  // namespace
 
 void checkOutputPath(const std::string& path) {
-  if (path.empty()) throw InputError(path, 0, "an empty output path");
-  const std::string target = resolved(path);
-  struct stat st;
-  if (::stat(target.c_str(), &st) == 0) {
-    if (S_ISDIR(st.st_mode)) throw InputError(path, 0, "is a folder, not a file");
-    if (!S_ISREG(st.st_mode)) {
-      if (::access(target.c_str(), W_OK) != 0) throw InputError(path, 0, why("cannot write"));
-      return;
-    }
+  const OutputTarget t = locate(path);
+  if (!t.regular()) {
+    if (::access(t.file.c_str(), W_OK) != 0) throw InputError(path, 0, why("cannot write"));
+    return;
   }
-  const std::string folder = folderOf(target);
+  const std::string folder = folderOf(t.file);
   struct stat fs;
   if (::stat(folder.c_str(), &fs) != 0 || !S_ISDIR(fs.st_mode))
     throw InputError(path, 0, "its folder " + folder + " does not exist");
@@ -114,15 +127,9 @@ void checkOutputPath(const std::string& path) {
 }
 
 void writeOutputFile(const std::string& path, const std::string& text) {
-  if (path.empty()) throw InputError(path, 0, "an empty output path");
-  const std::string target = resolved(path);
-  struct stat st;
-  if (::stat(target.c_str(), &st) == 0) {
-    if (S_ISDIR(st.st_mode)) throw InputError(path, 0, "is a folder, not a file");
-    if (!S_ISREG(st.st_mode)) return writeInPlace(path, target, text);
-    return replaceAtomically(path, target, text, &st);
-  }
-  replaceAtomically(path, target, text, nullptr);
+  const OutputTarget t = locate(path);
+  if (!t.regular()) return writeInPlace(path, t.file, text);
+  replaceAtomically(path, t.file, text, t.exists ? &t.st : nullptr);
 }
 
 }  // namespace mapf

@@ -26,6 +26,16 @@ using json::Value;
 /// where no roadmap vertex is, a vertex id the graph does not have) makes the plan invalid,
 /// not the file malformed: when the reader is given a list for them (`offGraph`), each is
 /// recorded there as "FILE:LINE: agent i, step k: why" and its waypoint gets kNoVertex.
+/// Why a position is not a vertex: malformed, or well written but off the graph.
+struct PositionError {
+  std::string text;       // empty when the position is fine
+  bool offGraph = false;  // a blocked or outside cell, a point where no vertex is
+  void set(std::string why, bool off) {
+    text = std::move(why);
+    offGraph = off;
+  }
+};
+
 class PositionResolver {
  public:
   PositionResolver(const Problem& p, std::vector<std::string>* offGraph) : problem_(p), offGraph_(offGraph) {
@@ -39,30 +49,32 @@ class PositionResolver {
     return true;
   }
 
-  VertexId cell(double x, double y, std::string& error) const {
+  VertexId cell(double x, double y, PositionError& error) const {
     const GridMap& map = problem_.grid->map();
     if (std::floor(x) != x || std::floor(y) != y) {
-      error = "(" + json::formatNumber(x) + ", " + json::formatNumber(y) + ") is not a cell (x and y must be integers)";
+      error.set("(" + json::formatNumber(x) + ", " + json::formatNumber(y) + ") is not a cell (x and y must be integers)",
+                false);
       return kNoVertex;
     }
     if (x < 0 || y < 0 || x >= map.width() || y >= map.height()) {
-      error = "cell (" + json::formatNumber(x) + ", " + json::formatNumber(y) + ") is outside the map (" +
-              std::to_string(map.width()) + " x " + std::to_string(map.height()) + ")";
+      error.set("cell (" + json::formatNumber(x) + ", " + json::formatNumber(y) + ") is outside the map (" +
+                    std::to_string(map.width()) + " x " + std::to_string(map.height()) + ")",
+                true);
       return kNoVertex;
     }
     const VertexId v = problem_.grid->vertexAt(static_cast<int>(x), static_cast<int>(y));
     if (v == kNoVertex)
-      error = "cell (" + json::formatNumber(x) + ", " + json::formatNumber(y) + ") is blocked";
+      error.set("cell (" + json::formatNumber(x) + ", " + json::formatNumber(y) + ") is blocked", true);
     return v;
   }
 
-  VertexId point(const Point& p, std::string& error) const {
+  VertexId point(const Point& p, PositionError& error) const {
     bool ambiguous = false;
     const VertexId v = lookup_->find(p, &ambiguous);
     if (v == kNoVertex)
-      error = pointText(p, problem_.g().dimension()) + " is not the position of any roadmap vertex";
+      error.set(pointText(p, problem_.g().dimension()) + " is not the position of any roadmap vertex", true);
     else if (ambiguous)
-      error = pointText(p, problem_.g().dimension()) + " is the position of several vertices; give \"v\"";
+      error.set(pointText(p, problem_.g().dimension()) + " is the position of several vertices; give \"v\"", false);
     return v;
   }
 
@@ -86,7 +98,7 @@ class PositionResolver {
   }
 
   /// A position given as x, y (and z on 3D roadmaps).
-  VertexId position(double x, double y, double z, std::string& error) const {
+  VertexId position(double x, double y, double z, PositionError& error) const {
     return problem_.onGrid() ? cell(x, y, error) : point(Point{x, y, z}, error);
   }
 
@@ -95,13 +107,6 @@ class PositionResolver {
   std::vector<std::string>* offGraph_;
   std::optional<VertexLookup> lookup_;
 };
-
-/// Whether a resolver's error says the position is off the graph (rather than malformed).
-bool offGraphError(const std::string& error) {
-  return error.find(" is blocked") != std::string::npos ||
-         error.find(" is outside the map") != std::string::npos ||
-         error.find(" is not the position of any roadmap vertex") != std::string::npos;
-}
 
 // ---------------------------------------------------------------------------------------
 // JSON plan
@@ -159,11 +164,11 @@ Waypoint readWaypoint(const json::Source& src, const Problem& problem,
     w.v = fromId;
     return w;
   }
-  std::string error;
+  PositionError error;
   w.v = resolver.position(px, py, pz, error);
-  if (w.v == kNoVertex || !error.empty()) {
-    if (!(offGraphError(error) && resolver.recordOffGraph(src.file, x->line(), what() + ": " + error)))
-      src.fail(*x, what() + ": " + error);
+  if (w.v == kNoVertex || !error.text.empty()) {
+    const std::string why = what() + ": " + error.text;
+    if (!(error.offGraph && resolver.recordOffGraph(src.file, x->line(), why))) src.fail(*x, why);
     w.v = kNoVertex;
   }
   return w;
@@ -256,11 +261,13 @@ std::vector<VertexId> readLacamStep(const std::string& file, int lineNo, const s
     const double y = number(')');
     if (static_cast<int>(step.size()) >= numAgents)
       fail("more positions than the problem's " + std::to_string(numAgents) + " agents");
-    std::string error;
+    PositionError error;
     VertexId v = resolver.position(x, y, 0, error);
-    if (v == kNoVertex || !error.empty()) {
-      const std::string why = "agent " + std::to_string(step.size()) + ", step " + std::to_string(stepIndex) + ": " + error;
-      if (!(offGraphError(error) && resolver.recordOffGraph(file, lineNo, why))) fail("agent " + std::to_string(step.size()) + ": " + error);
+    if (v == kNoVertex || !error.text.empty()) {
+      const std::string agent = "agent " + std::to_string(step.size());
+      if (!(error.offGraph &&
+            resolver.recordOffGraph(file, lineNo, agent + ", step " + std::to_string(stepIndex) + ": " + error.text)))
+        fail(agent + ": " + error.text);
       v = kNoVertex;
     }
     step.push_back(v);

@@ -28,4 +28,9 @@ bool anyLargeAgent(const Problem& problem) {
                      [](const Agent& a) { return a.radius > 0 || !a.shape.empty(); });
 }
 
+bool anyShapedAgent(const Problem& problem) {
+  return std::any_of(problem.agents.begin(), problem.agents.end(),
+                     [](const Agent& a) { return !a.shape.empty(); });
+}
+
 }  // namespace mapf

@@ -42,6 +42,9 @@ Problem makeGridProblem(std::shared_ptr<const Grid> grid, std::vector<Agent> age
                         Rules rules = {});
 /// Whether some agent is a large agent: it has a shape or a radius > 0.
 bool anyLargeAgent(const Problem& problem);
+/// Whether some agent has a shape (Agent::shape); then only the geometry module's validator
+/// and solvers know its exact extent.
+bool anyShapedAgent(const Problem& problem);
 
 /// A problem on a roadmap.
 Problem makeGraphProblem(std::shared_ptr<const Graph> graph, std::vector<Agent> agents,

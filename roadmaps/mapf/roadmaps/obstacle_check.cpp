@@ -54,6 +54,21 @@ std::vector<std::string> checkObstacles(const Scene& scene, const Problem& probl
   return checkObstacles(scene, problem.g(), plan, shapes);
 }
 
+void appendObstacleContacts(ValidationReport& report, const Scene& scene, const Problem& problem,
+                            const Plan& plan) {
+  for (std::string& e : checkObstacles(scene, problem, plan)) {
+    report.errors.push_back(std::move(e));
+    report.valid = false;
+  }
+}
+
+ValidationReport validateInScene(const Scene& scene, const Problem& problem, const Plan& plan,
+                                 const ValidateOptions& options) {
+  ValidationReport report = validate(problem, plan, options);
+  appendObstacleContacts(report, scene, problem, plan);
+  return report;
+}
+
 std::vector<std::string> checkObstacles(const Scene& scene, const Graph& graph, const Plan& plan,
                                         const std::vector<geometry::Shape>& shapes) {
   std::vector<std::string> errors;

@@ -17,6 +17,7 @@
 
 #include <mapf/model/graph.hpp>
 #include <mapf/model/plan.hpp>
+#include <mapf/api/validate.hpp>
 #include <mapf/model/problem.hpp>
 #include <mapf/roadmaps/scene.hpp>
 
@@ -33,5 +34,12 @@ std::vector<std::string> checkObstacles(const Scene& scene, const Graph& graph, 
 /// radius, as the validator sees them: geometry::agentShape), so that a --shape or --radius
 /// given for the problem is what is checked against the obstacles.
 std::vector<std::string> checkObstacles(const Scene& scene, const Problem& problem, const Plan& plan);
+
+/// Adds checkObstacles(scene, problem, plan)'s contacts to `report` as errors (then invalid).
+void appendObstacleContacts(ValidationReport& report, const Scene& scene, const Problem& problem,
+                            const Plan& plan);
+/// `mapf validate --scene`: mapf::validate, then the obstacle check with the problem's shapes.
+ValidationReport validateInScene(const Scene& scene, const Problem& problem, const Plan& plan,
+                                 const ValidateOptions& options = {});
 
 }  // namespace mapf::roadmaps
