@@ -28,9 +28,9 @@ TEST(BenchScenarios, DirTakesTheMapsScenariosInNaturalOrder) {
   const std::string dir = std::string(MAPF_SOURCE_DIR) + "/tests/data/bench";
   const auto found = scenariosInDir(dir, "somewhere/tiny-8-8.map");
   ASSERT_EQ(found.size(), 3u);  // not tiny-8-80-random-1.scen, not bad/
-  EXPECT_EQ(baseName(found[0]), "tiny-8-8-random-1.scen");
-  EXPECT_EQ(baseName(found[1]), "tiny-8-8-random-2.scen");
-  EXPECT_EQ(baseName(found[2]), "tiny-8-8-random-10.scen");
+  EXPECT_EQ(mapf::fileBaseName(found[0]), "tiny-8-8-random-1.scen");
+  EXPECT_EQ(mapf::fileBaseName(found[1]), "tiny-8-8-random-2.scen");
+  EXPECT_EQ(mapf::fileBaseName(found[2]), "tiny-8-8-random-10.scen");
   EXPECT_EQ(found[0], dir + "/tiny-8-8-random-1.scen");
 }
 

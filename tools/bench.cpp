@@ -184,8 +184,8 @@ std::vector<std::string> scenarioPaths(const cli::Args& args, const std::string&
   sortScenarios(paths);
   std::set<std::string> names;
   for (const std::string& p : paths)
-    if (!names.insert(baseName(p)).second)
-      throw cli::UsageError("two scenarios named " + baseName(p) +
+    if (!names.insert(fileBaseName(p)).second)
+      throw cli::UsageError("two scenarios named " + fileBaseName(p) +
                             " (the CSV names scenarios by file name)");
   return paths;
 }
@@ -199,16 +199,16 @@ std::vector<ScenarioInput> loadScenarios(const std::vector<std::string>& paths, 
     const std::vector<ScenarioTask> tasks = readMovingAiScenario(p);
     ScenarioInput s;
     s.path = p;
-    s.name = baseName(p);
+    s.name = fileBaseName(p);
     int limit = static_cast<int>(tasks.size());
     if (maxAgents > 0 && maxAgents < limit) {
       limit = maxAgents;
       s.limitIsMaxAgents = true;
     }
     s.agents = agentsFromScenario(grid, tasks, p, limit);
-    if (!tasks.empty() && tasks.front().mapName != baseName(mapPath))
+    if (!tasks.empty() && tasks.front().mapName != fileBaseName(mapPath))
       std::cerr << "mapf bench: warning: " << p << " is for map " << tasks.front().mapName
-                << ", not " << baseName(mapPath) << "\n";
+                << ", not " << fileBaseName(mapPath) << "\n";
     out.push_back(std::move(s));
   }
   return out;

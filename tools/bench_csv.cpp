@@ -177,13 +177,8 @@ std::vector<BenchRow> readBenchCsv(const std::string& path) {
   return rows;
 }
 
-std::string baseName(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 std::string mapName(const std::string& mapPath) {
-  std::string n = baseName(mapPath);
+  std::string n = fileBaseName(mapPath);
   if (n.size() > 4 && n.compare(n.size() - 4, 4, ".map") == 0) n.resize(n.size() - 4);
   return n;
 }

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <mapf/io/text_util.hpp>
+
 namespace mapf::bench {
 
 struct BenchRow {
@@ -38,8 +40,6 @@ std::vector<BenchRow> readBenchCsv(const std::string& path);
 
 /// The map's name: its file name without directory and without ".map".
 std::string mapName(const std::string& mapPath);
-/// The file name of a path (text after the last '/').
-std::string baseName(const std::string& path);
 
 /// "Natural" order: digit runs compare as numbers, so "-random-2" < "-random-10".
 bool naturalLess(const std::string& a, const std::string& b);

@@ -38,7 +38,7 @@ std::vector<std::string> scenariosInDir(const std::string& dir, const std::strin
 
 void sortScenarios(std::vector<std::string>& paths) {
   std::stable_sort(paths.begin(), paths.end(), [](const std::string& a, const std::string& b) {
-    return naturalLess(baseName(a), baseName(b));
+    return naturalLess(fileBaseName(a), fileBaseName(b));
   });
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <mapf/io/movingai.hpp>
+#include <mapf/io/text_util.hpp>
 
 namespace mapf::bench {
 
@@ -77,7 +78,7 @@ MapSizeLookup mapFileSizes(std::vector<std::string> mapDirs) {
     if (it != cache->end()) return it->second;
     std::vector<std::string> candidates{mapField};
     for (const std::string& d : mapDirs)
-      candidates.push_back(d + (d.empty() || d.back() == '/' ? "" : "/") + baseName(mapField));
+      candidates.push_back(d + (d.empty() || d.back() == '/' ? "" : "/") + fileBaseName(mapField));
     std::string size = "?";
     for (const std::string& path : candidates) {
       try {

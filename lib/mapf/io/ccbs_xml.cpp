@@ -14,6 +14,7 @@
 
 #include <mapf/io/output_file.hpp>
 #include <mapf/io/input_file.hpp>
+#include <mapf/io/text_util.hpp>
 #include <mapf/util/input_error.hpp>
 
 namespace mapf {
@@ -214,8 +215,7 @@ GridMap readCcbsMap(const std::string& path) {
     throw InputError(
         path, grid->GetLineNum(),
         "<grid> has " + std::to_string(i) + " rows, expected height " + std::to_string(h));
-  const auto slash = path.find_last_of('/');
-  out.setName(slash == std::string::npos ? path : path.substr(slash + 1));
+  out.setName(fileBaseName(path));
   return out;
 }
 
@@ -382,8 +382,7 @@ Problem loadCcbsGridProblem(const std::string& mapPath, const std::string& taskP
                             const CcbsConfig& config) {
   auto grid = std::make_shared<const Grid>(readCcbsMap(mapPath), config.neighborhood());
   Problem p = makeGridProblem(grid, readCcbsAgents(taskPath, *grid, numAgents, config.agentSize));
-  const auto slash = taskPath.find_last_of('/');
-  p.scenName = slash == std::string::npos ? taskPath : taskPath.substr(slash + 1);
+  p.scenName = fileBaseName(taskPath);
   return p;
 }
 

@@ -1,5 +1,6 @@
 #include <mapf/io/grid_problem.hpp>
 
+#include <mapf/io/text_util.hpp>
 #include <mapf/util/input_error.hpp>
 
 namespace mapf {
@@ -49,8 +50,7 @@ Problem loadGridProblem(const std::string& mapPath, const std::string& scenPath,
   auto grid = loadGrid(mapPath, neighborhood);
   auto tasks = readMovingAiScenario(scenPath);
   Problem p = makeGridProblem(grid, agentsFromScenario(*grid, tasks, scenPath, numAgents), rules);
-  const auto slash = scenPath.find_last_of('/');
-  p.scenName = slash == std::string::npos ? scenPath : scenPath.substr(slash + 1);
+  p.scenName = fileBaseName(scenPath);
   return p;
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <mapf/io/input_file.hpp>
+#include <mapf/io/text_util.hpp>
 #include <mapf/util/input_error.hpp>
 
 namespace mapf {
@@ -94,8 +95,7 @@ GridMap readMovingAiMap(const std::string& path) {
     if (line.find_first_not_of(" \t") != std::string::npos)
       throw InputError(path, lineNo, "extra text after the " + std::to_string(height) + " map rows");
   }
-  const auto slash = path.find_last_of('/');
-  map.setName(slash == std::string::npos ? path : path.substr(slash + 1));
+  map.setName(fileBaseName(path));
   return map;
 }
 

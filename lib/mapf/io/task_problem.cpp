@@ -6,11 +6,6 @@
 
 namespace mapf {
 
-std::string fileBaseName(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 Problem loadRoadmapProblem(const std::string& roadmapPath, const std::string& tasksPath,
                            int numAgents) {
   auto graph = std::make_shared<const Graph>(readGraphMl(roadmapPath, EdgeWeights::Euclidean));

@@ -5,6 +5,7 @@
 #include <string>
 
 #include <mapf/io/ccbs_xml.hpp>
+#include <mapf/io/text_util.hpp>
 #include <mapf/model/problem.hpp>
 
 namespace mapf {
@@ -20,8 +21,5 @@ Problem loadRoadmapProblem(const std::string& roadmapPath, const std::string& ta
 /// config's agent_size. Throws InputError (file:line) for bad files.
 Problem loadCcbsProblem(const std::string& mapPath, const std::string& taskPath, int numAgents = -1,
                         const CcbsConfig& config = {});
-
-/// The file name of a path (after the last '/').
-std::string fileBaseName(const std::string& path);
 
 }  // namespace mapf

@@ -25,4 +25,9 @@ std::optional<double> parseFiniteNumber(const std::string& text) {
   return d;
 }
 
+std::string fileBaseName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
 }  // namespace mapf

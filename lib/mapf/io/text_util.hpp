@@ -12,4 +12,7 @@ std::string trimBlanks(const std::string& s);
 /// Locale-independent; accepts a leading '+'.
 std::optional<double> parseFiniteNumber(const std::string& text);
 
+/// The file name of a path (what follows its last '/'), for Problem::mapName and tables.
+std::string fileBaseName(const std::string& path);
+
 }  // namespace mapf
