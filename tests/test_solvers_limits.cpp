@@ -43,6 +43,7 @@ SolveResult timedSolve(const std::string& solver, const Problem& p, double& seco
   const auto t0 = std::chrono::steady_clock::now();
   const SolveResult r = runSolver(*s, p, Deadline::in(kLimit).withMemoryLimit(memoryLimitMb));
   seconds = secondsSince(t0);
+  ::testing::Test::RecordProperty(solver + "_seconds", std::to_string(seconds));  // in --gtest_output
   return r;
 }
 
@@ -111,13 +112,13 @@ TEST(SolverLimits, HugeDiscsAreRefusedWithoutScanningTheirCells) {
 }
 
 TEST(SolverLimits, LargeDiscsStopAtTheDeadlineWhileTheirUsableGraphIsBuilt) {
-  // Radius 40 fits in the middle of an empty 256 x 256 map; each clearance test scans about
-  // 6,700 cells, so the usable subgraph alone takes longer than the limit.
-  GridMap map(256, 256);
+  // Radius 40 fits in most of an empty 512 x 512 map; each clearance test there scans about
+  // 6,900 cells, so the usable subgraph alone takes several seconds.
+  GridMap map(512, 512);
   auto grid = std::make_shared<const Grid>(map, 4);
   std::vector<Agent> agents(2);
-  agents[0].start = grid->vertexAt(100, 128), agents[0].goal = grid->vertexAt(150, 128);
-  agents[1].start = grid->vertexAt(128, 100), agents[1].goal = grid->vertexAt(128, 150);
+  agents[0].start = grid->vertexAt(200, 256), agents[0].goal = grid->vertexAt(300, 256);
+  agents[1].start = grid->vertexAt(256, 200), agents[1].goal = grid->vertexAt(256, 300);
   for (Agent& a : agents) a.radius = 40;
   const Problem p = makeGridProblem(grid, agents, Rules{});
   for (const std::string solver : {"cbs", "pp", "ccbs"}) {

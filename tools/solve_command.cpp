@@ -31,9 +31,9 @@ Solves a MAPF problem and writes its plan.
   -s, --solver NAME        solver (default cbs; ccbs with --ccbs-map); see the list below
   -t, --time-limit SEC     wall-clock limit (default 60), preprocessing included; the
                            solver stops and reports status "timeout"
-      --memory-limit MB    resident memory limit of the process in MiB (default
-                           unlimited); a solver that exceeds it stops and reports
-                           status "out_of_memory"
+      --memory-limit MB    limit on the process's resident memory, in MB of 2^20
+                           bytes (default unlimited); a solver that exceeds it stops
+                           and reports status "out_of_memory"
       --param KEY=VALUE    a solver parameter (repeatable); see the list below
   -o, --plan OUT           write the plan to OUT: JSON (default), or the LaCAM /
                            mapf-visualizer text format when OUT ends in .txt or
@@ -43,7 +43,8 @@ Solves a MAPF problem and writes its plan.
       --stats-json         print one JSON object on stdout: solved, status, soc,
                            makespan, fuel, runtime_s, expanded, generated, ...
 Status: solved, timeout, infeasible (the solver proved that no plan exists), error (the
-solver refused the problem or failed; the message says why), out_of_memory.
+solver refused the problem or failed; the message says why), out_of_memory (it exceeded
+--memory-limit).
 Exit status: 0 solved, 1 not solved (timeout, infeasible, solver error, out of memory),
 2 bad input.
 
