@@ -15,6 +15,7 @@
 #include <mapf/util/input_error.hpp>
 #include <mapf/validate/continuous_validator.hpp>
 #include "io_test_util.hpp"
+#include "scratch_path.hpp"
 
 using namespace mapf;
 
@@ -272,7 +273,7 @@ TEST(CcbsXml, WrittenLogHasContinuousCbsLayoutAndReadsBack) {
   path.insert(path.begin(), {Waypoint{0, first.v}, Waypoint{1, first.v}});
   path.push_back({path.back().t + 5, path.back().v});
 
-  const std::string out = ::testing::TempDir() + "ccbs_log_test.xml";
+  const std::string out = mapf::testing::scratchPath("ccbs_log_test.xml");
   writeCcbsLog(out, p, theirs.plan, 0.5);
   const std::string text = ccbsLogText(p, theirs.plan, 0.5);
   EXPECT_EQ(text.find("<?xml version=\"1.0\" ?>"), 0u) << text.substr(0, 60);
@@ -361,7 +362,7 @@ TEST(CcbsXml, LogStartsWithACopyOfTheTaskFile) {
   EXPECT_EQ(logs, 1u);
   EXPECT_NE(text.find("time=\"1.25\""), std::string::npos);
 
-  const std::string out = ::testing::TempDir() + "ccbs_log_copy_test.xml";
+  const std::string out = mapf::testing::scratchPath("ccbs_log_copy_test.xml");
   writeCcbsLog(out, p, theirs.plan, 1.25, kCcbs + "Examples/grid_task.xml");
   EXPECT_EQ(readCcbsTasks(out).size(), 13u);  // a log is also a task file
   const CcbsLog back = readCcbsLog(out, p);

@@ -11,6 +11,7 @@
 #include <mapf/roadmaps/scene_problem.hpp>
 #include "tool_runner.hpp"
 #include <mapf/util/input_error.hpp>
+#include "scratch_path.hpp"
 
 namespace mapf::roadmaps {
 namespace {
@@ -26,7 +27,7 @@ RoadmapOptions options(RoadmapPlanner p, int vertices, unsigned seed) {
 }
 
 std::string graphMlText(const Graph& g, const std::string& name) {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string path = mapf::testing::scratchPath(name);
   writeGraphMl(path, g);
   return mapf::testing::readWholeFile(path);
 }
@@ -89,7 +90,7 @@ TEST(RoadmapsBuild, StartsAndGoalsAreJoinedVertices) {
     EXPECT_EQ(b.graph.neighbors(b.starts[i]).size(), 4u);
   }
   // The problem snaps to those vertices; the written roadmap reads back the same.
-  const std::string path = ::testing::TempDir() + "cc.graphml";
+  const std::string path = mapf::testing::scratchPath("cc.graphml");
   writeGraphMl(path, b.graph);
   const auto g = std::make_shared<const Graph>(readGraphMl(path, EdgeWeights::Euclidean));
   EXPECT_EQ(g->numVertices(), b.graph.numVertices());
@@ -135,9 +136,9 @@ agents:
 }
 
 TEST(RoadmapsBuild, ToolWarnsAndExitsOneWhenAGoalIsUnreachable) {
-  const std::string scene = ::testing::TempDir() + "walled.yaml";
+  const std::string scene = mapf::testing::scratchPath("walled.yaml");
   { std::ofstream(scene) << kWalled; }
-  const std::string out = ::testing::TempDir() + "walled.graphml";
+  const std::string out = mapf::testing::scratchPath("walled.graphml");
   std::remove(out.c_str());
   const auto r = mapf::testing::runTool("roadmap build " + scene + " --vertices 60 -o " + out, "walled");
   EXPECT_EQ(r.exitCode, 1) << r.err;

@@ -11,6 +11,7 @@
 #include <mapf/io/plan_io.hpp>
 #include <mapf/model/problem.hpp>
 #include "tool_runner.hpp"
+#include "scratch_path.hpp"
 
 namespace mapf {
 namespace {
@@ -18,7 +19,7 @@ namespace {
 using mapf::testing::readWholeFile;
 using mapf::testing::runTool;
 
-std::string tmp(const std::string& name) { return ::testing::TempDir() + name; }
+std::string tmp(const std::string& name) { return mapf::testing::scratchPath(name); }
 
 bool wellFormedXml(const std::string& path) {
   tinyxml2::XMLDocument doc;

@@ -20,6 +20,7 @@
 #include <mapf/solvers/builtin_solvers.hpp>
 #include "tiny_grids.hpp"
 #include "tool_runner.hpp"
+#include "scratch_path.hpp"
 
 namespace mapf {
 namespace {
@@ -372,7 +373,7 @@ TEST_F(LargeAgents, RefusedWhereTheModelDoesNotApply) {
 TEST(ToolLargeAgents, SolvePlansTheShapeAndValidateAccepts) {
   const std::string problem =
       "-m tests/data/large_agents/room-10-10.map -a tests/data/large_agents/room-10-10.scen -k 4";
-  const std::string plan = ::testing::TempDir() + "large_agents_plan.json";
+  const std::string plan = mapf::testing::scratchPath("large_agents_plan.json");
   for (const std::string solver : {"cbs", "pp"}) {
     const auto s = testing::runTool("solve --solver " + solver + " " + problem +
                                         " --shape box:2x2 --plan " + plan,

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "tool_runner.hpp"
+#include "scratch_path.hpp"
 
 using mapf::testing::readWholeFile;
 using mapf::testing::runTool;
@@ -15,7 +16,7 @@ namespace {
 const std::string kMap = "data/benchmarks/movingai/maps/random-32-32-10.map";
 const std::string kScen = "data/benchmarks/movingai/scen-random/random-32-32-10-random-1.scen";
 
-std::string tempPath(const std::string& name) { return ::testing::TempDir() + name; }
+std::string tempPath(const std::string& name) { return mapf::testing::scratchPath(name); }
 
 int countLines(const std::string& s) {
   int n = 0;

@@ -9,12 +9,13 @@
 #include <string>
 
 #include "tool_runner.hpp"
+#include "scratch_path.hpp"
 
 using mapf::testing::runTool;
 
 namespace {
 
-std::string tempPath(const std::string& name) { return ::testing::TempDir() + name; }
+std::string tempPath(const std::string& name) { return mapf::testing::scratchPath(name); }
 
 void expectRefused(const std::string& args, const std::string& file, const std::string& why) {
   const auto r = runTool(args, "refused");

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tool_runner.hpp"
+#include "scratch_path.hpp"
 
 using mapf::testing::runTool;
 
@@ -12,7 +13,7 @@ namespace {
 
 const std::string kScene = "data/scenes/warehouse.yaml";
 
-std::string scratch(const std::string& name) { return ::testing::TempDir() + "mapf_overrides_" + name; }
+std::string scratch(const std::string& name) { return mapf::testing::scratchPath(std::string("mapf_overrides_") + name); }
 
 }  // namespace
 

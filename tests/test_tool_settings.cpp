@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tool_runner.hpp"
+#include "scratch_path.hpp"
 
 using mapf::testing::runTool;
 
@@ -29,7 +30,7 @@ TEST(ToolSettings, DiscreteSolversRefuseSpeedsAndTheValidatorChecksThem) {
     EXPECT_EQ(r.exitCode, 1) << solver << r.out << r.err;
     EXPECT_NE(r.out.find("needs speed 1"), std::string::npos) << solver << r.out;
   }
-  const std::string plan = ::testing::TempDir() + "mapf_settings_plan.json";
+  const std::string plan = mapf::testing::scratchPath("mapf_settings_plan.json");
   ASSERT_EQ(runTool("solve --instance data/example.json -k 2 -o " + plan, "speed_plan").exitCode, 0);
   EXPECT_EQ(runTool("validate --instance data/example.json -k 2 --plan " + plan, "speed_ok").exitCode, 0);
   // At speed 2 each move of one cell lasts 0.5: the unit-time plan is not what they would do.

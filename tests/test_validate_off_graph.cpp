@@ -7,13 +7,14 @@
 #include <string>
 
 #include "tool_runner.hpp"
+#include "scratch_path.hpp"
 
 using mapf::testing::runTool;
 
 namespace {
 
 std::string writePlan(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "mapf_off_graph_" + name;
+  const std::string path = mapf::testing::scratchPath(std::string("mapf_off_graph_") + name);
   std::ofstream(path) << text;
   return path;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Runs the `mapf` binary from tests and captures its exit code, stdout and stderr.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -23,8 +24,11 @@ inline std::string readWholeFile(const std::string& path) {
 }
 
 /// Runs `mapf ARGS` from the repository root; ARGS is passed to the shell as written.
+/// The captured output goes to files named by the process id as well as TAG: ctest runs
+/// tests in parallel processes that share the temporary folder.
 inline ToolRun runTool(const std::string& args, const std::string& tag = "run") {
-  const std::string base = ::testing::TempDir() + "mapf_tool_" + tag;
+  const std::string base = ::testing::TempDir() + "mapf_tool_" + std::to_string(::getpid()) +
+                           "_" + tag;
   const std::string cmd = std::string("cd ") + MAPF_SOURCE_DIR + " && " + MAPF_BINARY + " " +
                           args + " >" + base + ".out 2>" + base + ".err";
   const int status = std::system(cmd.c_str());
@@ -32,6 +36,8 @@ inline ToolRun runTool(const std::string& args, const std::string& tag = "run") 
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = readWholeFile(base + ".out");
   r.err = readWholeFile(base + ".err");
+  std::remove((base + ".out").c_str());
+  std::remove((base + ".err").c_str());
   return r;
 }
 
