@@ -7,6 +7,8 @@
 
 #include "cli.hpp"
 #include "commands.hpp"
+#include <mapf/api/confirm.hpp>
+#include <mapf/api/validate.hpp>
 #include <mapf/io/ccbs_xml.hpp>
 #include <mapf/io/output_file.hpp>
 #include <mapf/io/plan_io.hpp>
@@ -14,6 +16,7 @@
 #include "problem_options.hpp"
 #include "process_exit.hpp"
 #include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/roadmaps/obstacle_check.hpp>
 #include <mapf/solvers/solver.hpp>
 #include <mapf/util/input_error.hpp>
 
@@ -44,7 +47,9 @@ Solves a MAPF problem and writes its plan.
                            makespan, fuel, runtime_s, expanded, generated, ...
 Status: solved, timeout, infeasible (the solver proved that no plan exists), error (the
 solver refused the problem or failed; the message says why), out_of_memory (it exceeded
---memory-limit).
+--memory-limit). Every solved plan is checked by the independent validator (as mapf
+validate, with a scene's obstacles) before it is written; a plan it rejects is not written
+and the status is error, with the validator's finding.
 Exit status: 0 solved, 1 not solved (timeout, infeasible, solver error, out of memory),
 2 bad input.
 
@@ -125,6 +130,16 @@ void writeOutputs(const Args& args, const Problem& problem, const SolveResult& r
   for (const auto& [path, text] : outputs) writeOutputFile(path, text);
 }
 
+// Every solved plan is checked by the independent validator, with the scene's obstacles
+// when there is a scene, before it is written or reported as solved.
+void confirmPlan(const Args& args, const Problem& problem, SolveResult& result) {
+  if (result.status != SolveStatus::Solved) return;
+  ValidationReport report = validate(problem, result.plan);
+  if (const auto scene = sceneOption(args))
+    roadmaps::appendObstacleContacts(report, *scene, problem, result.plan);
+  confirmWithValidator(result, report);
+}
+
 std::string statsJson(const Problem& problem, const std::string& solverName,
                       const SolveResult& r) {
   JsonObject o;
@@ -139,6 +154,7 @@ std::string statsJson(const Problem& problem, const std::string& solverName,
   o.add("runtime_s", r.stats.runtimeSeconds).add("expanded", r.stats.expanded);
   o.add("generated", r.stats.generated).add("low_level_expanded", r.stats.lowLevelExpanded);
   o.add("low_level_searches", r.stats.lowLevelSearches);
+  o.add("validated", r.validated);
   if (!r.message.empty()) o.add("message", r.message);
   return o.str();
 }
@@ -208,6 +224,7 @@ int runSolve(int argc, char** argv, int first) {
   const Deadline deadline = Deadline::in(timeLimit).withMemoryLimit(memoryLimit);
   SolveResult result = runSolver(*solver, problem, deadline);
   keepUntilExit(solver);  // its search is freed by the operating system, after the output
+  confirmPlan(args, problem, result);
 
   if (result.status == SolveStatus::Solved) writeOutputs(args, problem, result, solverName);
   if (args.has("--stats-json")) {

@@ -29,6 +29,7 @@
 /// \namespace mapf
 /// \brief The core library (mapf::core): model, solvers, validators and file formats.
 
+#include <mapf/api/confirm.hpp>
 #include <mapf/api/solve.hpp>
 #include <mapf/api/validate.hpp>
 #include <mapf/io/ccbs_xml.hpp>

@@ -87,6 +87,7 @@ py::dict statsDict(const Result& res) {
   d["generated"] = res.r.stats.generated;
   d["low_level_expanded"] = res.r.stats.lowLevelExpanded;
   d["low_level_searches"] = res.r.stats.lowLevelSearches;
+  d["validated"] = res.r.validated;
   if (!res.r.message.empty()) d["message"] = res.r.message;
   return d;
 }
@@ -132,7 +133,8 @@ What mapf.solve returns. The fields are those of `mapf solve --stats-json`:
 solved, status ("solved", "timeout", "infeasible", "error" or "out_of_memory"), solver, map,
 scen, agents,
 soc, makespan, fuel (None unless solved), runtime_s, expanded, generated,
-low_level_expanded, low_level_searches, message (why, when not solved; "" otherwise),
+low_level_expanded, low_level_searches, validated (the independent validator accepted the
+plan), message (why, when not solved; "" otherwise),
 and plan (a mapf.Plan, None unless solved).
 )doc")
       .def_property_readonly("solved", &Result::solved, "Whether a plan was found.")
@@ -174,6 +176,11 @@ and plan (a mapf.Plan, None unless solved).
       .def_property_readonly(
           "low_level_searches", [](const Result& r) { return r.r.stats.lowLevelSearches; },
           "Low-level searches run.")
+      .def_property_readonly(
+          "validated", [](const Result& r) { return r.r.validated; },
+          "Whether the independent validator accepted the plan and its costs (every solved "
+          "plan is checked; shaped agents need mapf's geometry module, which the Python "
+          "package registers).")
       .def_property_readonly(
           "message", [](const Result& r) { return r.r.message; },
           "Why, when not solved (a refused rule, an unreachable target, ...); \"\" otherwise.")

@@ -2,7 +2,10 @@
 
 #include <stdexcept>
 
+#include <mapf/api/confirm.hpp>
+#include <mapf/api/validate.hpp>
 #include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/validate/shaped_validator.hpp>
 
 namespace mapf {
 
@@ -35,7 +38,11 @@ SolveResult solve(const Problem& problem, const std::string& solver, double time
     throw std::invalid_argument("the memory limit must be >= 0 MB (0: unlimited)");
   auto s = makeSolver(solver, params);
   const Deadline deadline = Deadline::in(timeLimitSeconds).withMemoryLimit(memoryLimitMegabytes);
-  return runSolver(*s, problem, deadline);
+  SolveResult result = runSolver(*s, problem, deadline);
+  // Shapes are validated by the geometry module; without it the plan stays unvalidated.
+  if (result.status == SolveStatus::Solved && (!anyShapedAgent(problem) || shapedValidator()))
+    confirmWithValidator(result, validate(problem, result.plan));
+  return result;
 }
 
 }  // namespace mapf

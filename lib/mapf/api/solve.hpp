@@ -36,6 +36,10 @@ std::unique_ptr<Solver> makeSolver(const std::string& name, const SolverParams& 
 /// or agent it cannot honour). Throws std::invalid_argument for an unknown solver or
 /// parameter, a time limit that is not > 0 or a negative memory limit. Agents with shapes
 /// need the geometry module registered (mapf::geometry::registerShapedAgents()).
+/// A solved plan is checked by the independent validator (mapf::validate) before it is
+/// returned: result.validated says it passed; a plan the validator rejects comes back as
+/// status error with the finding as its message. Shaped agents are validated only when the
+/// geometry module is registered.
 SolveResult solve(const Problem& problem, const std::string& solver = "cbs",
                   double timeLimitSeconds = 60, const SolverParams& params = {},
                   double memoryLimitMegabytes = 0);

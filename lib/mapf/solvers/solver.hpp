@@ -42,6 +42,9 @@ struct SolveResult {
   PlanCosts costs;      ///< of `plan`, as the solver computed them
   SolveStats stats;     ///< search effort
   std::string message;  ///< why, when not solved (refused rules, unreachable target, ...)
+  /// The independent validator accepted `plan` and its costs (mapf::solve and `mapf solve`
+  /// check every plan they return; a solver called directly leaves it false).
+  bool validated = false;
 };
 
 /// The result of a solver that refuses the problem (status Error) with this message.
