@@ -34,7 +34,13 @@ void declareProblemOptions(Args& args) {
   args.option("--scene");
 }
 
-std::string problemOptionsHelp() {
+std::string problemOptionsHelp(SceneWithoutRoadmap scene) {
+  const std::string withoutRoadmap =
+      scene == SceneWithoutRoadmap::BuildOne
+          ? "                           (built by mapf roadmap build S; without --roadmap one is built\n"
+            "                           first: prm, 200 vertices, seed 1). Each agent has its\n"
+          : "                           (built by mapf roadmap build S), or without --roadmap\n"
+            "                           at the plan's own positions (below). Each agent has its\n";
   return R"(Problem (a MovingAI grid, or an instance file):
   -m, --map FILE           MovingAI .map grid
   -a, --scen FILE          MovingAI .scen scenario (agents are its first N rows)
@@ -45,9 +51,7 @@ std::string problemOptionsHelp() {
       --tasks T.xml        a Continuous-CBS task file (start_id / goal_id)
       --scene S            a geometric scene (YAML/JSON, docs/roadmaps.md): its agents
                            with starts and goals at the vertices of --roadmap G.graphml
-                           (built by mapf roadmap build S; without --roadmap one is built
-                           first: prm, 200 vertices, seed 1). Each agent has its
-                           exact shape (discs and spheres as a radius) and the scene's
+)" + withoutRoadmap + R"(                           exact shape (discs and spheres as a radius) and the scene's
                            speed; in 3D scenes CCBS keeps the agents apart in 3D.
       --ccbs-map M.xml     Continuous-CBS grid map XML (or a GraphML roadmap) with
       --ccbs-task T.xml    its task file, and optionally
@@ -176,10 +180,11 @@ int countSources(const Args& args) {
   return n;
 }
 
-Problem loadSceneProblem(const Args& args) {
+Problem loadSceneProblem(const Args& args, SceneWithoutRoadmap withoutRoadmap) {
   if (args.has("--tasks")) throw UsageError("--scene gives the agents; --tasks does not apply");
   const roadmaps::Scene scene = roadmaps::readScene(*args.get("--scene"));
-  Problem p = roadmaps::makeSceneProblem(scene, sceneRoadmap(args, scene));
+  const bool endpoints = !args.has("--roadmap") && withoutRoadmap == SceneWithoutRoadmap::Endpoints;
+  Problem p = roadmaps::makeSceneProblem(scene, endpoints ? roadmaps::endpointGraph(scene) : sceneRoadmap(args, scene));
   if (args.has("--agents")) {
     const int k = args.intOr("--agents", -1);
     if (k < 1 || k > p.numAgents())
@@ -216,12 +221,12 @@ std::optional<double> ccbsConfigTimeLimit(const Args& args) {
   return readCcbsConfig(*args.get("--ccbs-config")).timelimit;
 }
 
-Problem loadProblem(const Args& args) {
+Problem loadProblem(const Args& args, SceneWithoutRoadmap scene) {
   Problem p;
   if (countSources(args) > 1)
     throw UsageError("give one of --instance, --map, --roadmap, --ccbs-map or --scene");
   if (args.has("--scene")) {
-    p = loadSceneProblem(args);
+    p = loadSceneProblem(args, scene);
   } else if (args.has("--roadmap")) {
     p = loadRoadmapProblem(args);
   } else if (args.has("--ccbs-map")) {

@@ -20,12 +20,18 @@ namespace mapf::cli {
 
 /// Declares the problem options on `args`.
 void declareProblemOptions(Args& args);
-/// The help text block for the problem options.
-std::string problemOptionsHelp();
 /// The time limit of a Continuous-CBS config given with --ccbs-config, if any.
 std::optional<double> ccbsConfigTimeLimit(const Args& args);
+/// What the problem of `--scene S` without `--roadmap` is on.
+enum class SceneWithoutRoadmap {
+  BuildOne,   ///< a roadmap built for the scene (sceneRoadmap): for solving
+  Endpoints,  ///< only the agents' starts and goals (roadmaps::endpointGraph): for a plan
+              ///< that brings its own positions (validate)
+};
+/// The help text block for the problem options (what --scene without --roadmap means).
+std::string problemOptionsHelp(SceneWithoutRoadmap scene = SceneWithoutRoadmap::BuildOne);
 /// Builds the problem; throws InputError for bad files and UsageError for bad options.
-Problem loadProblem(const Args& args);
+Problem loadProblem(const Args& args, SceneWithoutRoadmap scene = SceneWithoutRoadmap::BuildOne);
 /// The scene of --scene, if given.
 std::optional<roadmaps::Scene> sceneOption(const Args& args);
 /// The roadmap for a scene: --roadmap, else one built with the default options (PRM,

@@ -4,6 +4,7 @@
 #include <mapf/api/validate.hpp>
 #include <mapf/io/plan_io.hpp>
 #include <mapf/roadmaps/obstacle_check.hpp>
+#include <mapf/util/input_error.hpp>
 #include <mapf/validate/report_format.hpp>
 
 #include "cli.hpp"
@@ -14,6 +15,20 @@ namespace mapf::cli {
 
 namespace {
 
+// --scene without --roadmap: the plan's own positions and moves are the graph (io/plan_io.hpp
+// readFreeSpacePlan), and `problem` (its agents on their starts and goals) moves onto it.
+Plan readPlanInFreeSpace(const std::string& path, Problem& problem) {
+  FreeSpacePlan read = readFreeSpacePlan(path, problem);
+  if (read.vertexIdLine > 0)
+    throw InputError(path, 0,
+                     "the plan names vertices (\"v\" without x, y; first on line " +
+                         std::to_string(read.vertexIdLine) +
+                         ") but no --roadmap was given; give the roadmap it was made on (--roadmap R.graphml) "
+                         "or write each position as x, y");
+  problem.graph = std::make_shared<const Graph>(std::move(read.graph));
+  return std::move(read.plan);
+}
+
 std::string validateHelp() {
   return R"(usage: mapf validate PROBLEM --plan FILE [--json] [--continuous]
 
@@ -21,14 +36,18 @@ Checks a plan with mapf's independent validator: every path starts at the agent'
 source, ends at its target and only waits or moves along graph edges; every
 forbidden conflict (discrete plans) or collision (continuous plans) is reported
 with its kind, the agents and the time; sum of costs, makespan and fuel are computed.
-With --scene, every agent's own shape is also checked against the scene's obstacles and
-bounds along its whole path (exact, continuous): "agent 2: touches obstacle 3 (box) at
-t in [4.1, 4.6]". Agents among themselves are checked with their exact shapes.
+With --scene, every agent's shape (the scene's, or --shape / --radius) is also checked
+against the scene's obstacles and bounds along its whole path (exact, continuous):
+"agent 2: touches obstacle 3 (box) at t in [4.1, 4.6]". Agents among themselves are
+checked with their exact shapes.
 
-)" + problemOptionsHelp() +
+)" + problemOptionsHelp(SceneWithoutRoadmap::Endpoints) +
          R"(Plan:
-  -p, --plan FILE          mapf JSON plan or LaCAM / mapf-visualizer text (recognised
-                           by content)
+  -p, --plan FILE          the plan, recognised by content: mapf JSON, LaCAM /
+                           mapf-visualizer text, or a Continuous-CBS log (XML, as
+                           mapf solve --ccbs-log and Continuous-CBS write it; (i, j)
+                           is a cell's row and column on grids, a node's x, y on
+                           roadmaps)
       --continuous         check as a continuous-time plan of discs even if its times
                            are 0, 1, 2, ... (chosen automatically when some agent has a
                            radius > 0 or a shape, or the plan's times are not whole
@@ -41,6 +60,11 @@ t in [4.1, 4.6]". Agents among themselves are checked with their exact shapes.
                             "agents": [i, j], "t": [t_enter, t_exit]}, with t_exit
                            null when the overlap lasts forever (both resting);
                            "collisions" lists the continuous ones again
+A scene without --roadmap: no roadmap is built. The plan's own positions (x, y, and z
+in 3D; every waypoint needs them) are the vertices, and each agent moves in a straight
+line between consecutive ones at its speed; each path must start and end at its agent's
+start and goal (each coordinate to within 1e-9 x max(1, |coordinate|)). A plan that
+names vertices by "v" alone is bad input.
 Large agents (a "shape" in the instance file, or --shape): the collisions are those
 of the exact shapes (touching is not a collision), and on grids each shape, resting
 or swept along its moves, must not overlap a blocked cell.
@@ -64,9 +88,11 @@ int runValidate(int argc, char** argv, int first) {
   }
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   if (!args.has("--plan")) throw UsageError("--plan FILE is required");
-  const Problem problem = loadProblem(args);
+  Problem problem = loadProblem(args, SceneWithoutRoadmap::Endpoints);
   std::vector<std::string> offGraph;
-  const Plan plan = readPlan(*args.get("--plan"), problem, &offGraph);
+  const bool freeSpace = args.has("--scene") && !args.has("--roadmap");
+  const Plan plan = freeSpace ? readPlanInFreeSpace(*args.get("--plan"), problem)
+                              : readPlan(*args.get("--plan"), problem, &offGraph);
 
   ValidateOptions options;
   options.continuous = args.has("--continuous");

@@ -12,8 +12,9 @@
 #include <memory>
 #include <optional>
 
-#include <mapf/io/output_file.hpp>
 #include <mapf/io/input_file.hpp>
+#include <mapf/io/json.hpp>
+#include <mapf/io/output_file.hpp>
 #include <mapf/io/text_util.hpp>
 #include <mapf/util/input_error.hpp>
 
@@ -506,6 +507,8 @@ VertexId vertexAtCoordinates(const Problem& problem, double i, double j) {
   if (problem.onGrid()) {
     const double ri = std::round(i), rj = std::round(j);
     if (std::fabs(ri - i) > 1e-9 || std::fabs(rj - j) > 1e-9) return kNoVertex;
+    const GridMap& map = problem.grid->map();
+    if (ri < 0 || rj < 0 || ri >= map.height() || rj >= map.width()) return kNoVertex;  // before int()
     return problem.grid->vertexAt(int(rj), int(ri));
   }
   const Graph& g = problem.g();
@@ -514,9 +517,65 @@ VertexId vertexAtCoordinates(const Problem& problem, double i, double j) {
   return kNoVertex;
 }
 
+// Why (i, j) is no vertex, for messages.
+std::string notAVertex(const Problem& problem, double i, double j) {
+  const std::string at = "(" + json::formatNumber(i) + ", " + json::formatNumber(j) + ")";
+  if (!problem.onGrid()) return at + " is not the position of any roadmap node";
+  return "(i, j) = " + at + " is not a free cell of the map (i = row, j = column)";
+}
+
+// One <section>'s end, resolved: the vertex, or kNoVertex after recording why.
+struct SectionReader {
+  const std::string& path;
+  const Problem& problem;
+  const CcbsPositionLookup& lookup;
+  std::vector<std::string>* offGraph;
+
+  VertexId vertex(const XMLElement* s, const char* iName, const char* jName, int agent, int section) const {
+    const double i = doubleAttribute(path, s, iName), j = doubleAttribute(path, s, jName);
+    const VertexId v = lookup(i, j);
+    if (v != kNoVertex) return v;
+    const std::string why = "agent " + std::to_string(agent) + ", section " + std::to_string(section) + ": " +
+                            notAVertex(problem, i, j);
+    if (!offGraph) throw InputError(path, s->GetLineNum(), why);
+    offGraph->push_back(InputError(path, s->GetLineNum(), why).what());
+    return kNoVertex;
+  }
+
+  // A chain of sections: each starts where the previous one ends (as written, to within the
+  // 1e-6 of the coordinates printed).
+  void checkChained(const XMLElement* previous, const XMLElement* s) const {
+    if (!previous) return;
+    const bool same = std::fabs(doubleAttribute(path, previous, "goal_i") - doubleAttribute(path, s, "start_i")) <= 1e-6 &&
+                      std::fabs(doubleAttribute(path, previous, "goal_j") - doubleAttribute(path, s, "start_j")) <= 1e-6;
+    if (!same) throw InputError(path, s->GetLineNum(), "section does not start where the previous one ends");
+  }
+
+  // Agent `number`'s path: from its first section's start (its source when it has none).
+  TimedPath timedPath(const XMLElement* p, int number) const {
+    TimedPath tp;
+    const XMLElement* previous = nullptr;
+    int k = 0;
+    for (const XMLElement* s = p->FirstChildElement("section"); s; s = s->NextSiblingElement("section"), ++k) {
+      checkChained(previous, s);
+      if (!previous) tp.push_back({0, vertex(s, "start_i", "start_j", number, k)});
+      tp.push_back({tp.back().t + doubleAttribute(path, s, "duration"), vertex(s, "goal_i", "goal_j", number, k)});
+      previous = s;
+    }
+    if (tp.empty()) tp.push_back({0, problem.agents[number].start});
+    return tp;
+  }
+};
+
 }  // namespace
 
-CcbsLog readCcbsLog(const std::string& path, const Problem& problem) {
+CcbsLog readCcbsLog(const std::string& path, const Problem& problem, std::vector<std::string>* offGraph) {
+  return readCcbsLog(
+      path, problem, [&](double i, double j) { return vertexAtCoordinates(problem, i, j); }, offGraph);
+}
+
+CcbsLog readCcbsLog(const std::string& path, const Problem& problem, const CcbsPositionLookup& lookup,
+                    std::vector<std::string>* offGraph) {
   auto doc = load(path);
   const XMLElement* root = rootOf(path, *doc);
   const XMLElement* log = root->FirstChildElement("log");
@@ -527,6 +586,7 @@ CcbsLog readCcbsLog(const std::string& path, const Problem& problem) {
   out.time = doubleAttribute(path, summary, "time");
   out.flowtime = doubleAttribute(path, summary, "flowtime");
   out.makespan = doubleAttribute(path, summary, "makespan");
+  const SectionReader sections{path, problem, lookup, offGraph};
   for (const XMLElement* agent = log->FirstChildElement("agent"); agent;
        agent = agent->NextSiblingElement("agent")) {
     const int number = intAttribute(path, agent, "number");
@@ -536,21 +596,7 @@ CcbsLog readCcbsLog(const std::string& path, const Problem& problem) {
     const XMLElement* p = agent->FirstChildElement("path");
     if (!p) throw InputError(path, agent->GetLineNum(), "no <path> in <agent>");
     out.durations.push_back(doubleAttribute(path, p, "duration"));
-    TimedPath tp{{0, problem.agents[number].start}};
-    for (const XMLElement* s = p->FirstChildElement("section"); s;
-         s = s->NextSiblingElement("section")) {
-      const VertexId from = vertexAtCoordinates(problem, doubleAttribute(path, s, "start_i"),
-                                                doubleAttribute(path, s, "start_j"));
-      const VertexId to = vertexAtCoordinates(problem, doubleAttribute(path, s, "goal_i"),
-                                              doubleAttribute(path, s, "goal_j"));
-      if (from == kNoVertex || to == kNoVertex)
-        throw InputError(path, s->GetLineNum(), "section's position is not a vertex");
-      if (from != tp.back().v)
-        throw InputError(path, s->GetLineNum(),
-                         "section does not start where the previous one ends");
-      tp.push_back({tp.back().t + doubleAttribute(path, s, "duration"), to});
-    }
-    out.plan.paths.push_back(std::move(tp));
+    out.plan.paths.push_back(sections.timedPath(p, number));
   }
   return out;
 }

@@ -12,6 +12,7 @@
 //              goal_i= goal_j= duration=/>...; on roadmaps start_i/start_j are the node's x, y.
 // Every reader throws InputError(file, line, ...) on malformed input.
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -100,7 +101,19 @@ struct CcbsLog {
   std::vector<double> durations;  ///< per agent, the path's duration attribute
   Plan plan;                      ///< the paths on the problem's vertices
 };
-/// Reads a log of `problem`; throws InputError.
-CcbsLog readCcbsLog(const std::string& path, const Problem& problem);
+/// Reads a log of `problem`; throws InputError on a malformed file. Path i starts at its
+/// first section's start (the validator judges whether that is the agent's source); each
+/// section must start where the previous one ends. A section's position that is not a
+/// vertex (a blocked or outside cell, a point where no roadmap node is) is an InputError, or,
+/// when `offGraph` is given, is appended to it as "FILE:LINE: agent i, section k: why" and
+/// gets kNoVertex (an invalid plan, as readPlan's offGraph).
+CcbsLog readCcbsLog(const std::string& path, const Problem& problem,
+                    std::vector<std::string>* offGraph = nullptr);
+/// The vertex at a log's coordinates (i, j), or kNoVertex.
+using CcbsPositionLookup = std::function<VertexId(double i, double j)>;
+/// The same with positions resolved by `lookup` (e.g. in free space, where every position is
+/// a vertex).
+CcbsLog readCcbsLog(const std::string& path, const Problem& problem, const CcbsPositionLookup& lookup,
+                    std::vector<std::string>* offGraph);
 
 }  // namespace mapf

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <mapf/io/ccbs_xml.hpp>
+#include <mapf/io/free_space_vertices.hpp>
 #include <mapf/io/json.hpp>
 #include <mapf/io/output_file.hpp>
 #include <mapf/io/text_util.hpp>
@@ -40,6 +42,16 @@ class PositionResolver {
  public:
   PositionResolver(const Problem& p, std::vector<std::string>* offGraph) : problem_(p), offGraph_(offGraph) {
     if (!p.onGrid()) lookup_.emplace(p.g());
+  }
+  /// In free space: every position written is a vertex of `freeSpace` (it has no "off the
+  /// graph"), and a waypoint that names only a vertex id is recorded, not resolved.
+  PositionResolver(const Problem& p, FreeSpaceVertices& freeSpace, int& vertexIdLine)
+      : problem_(p), offGraph_(nullptr), freeSpace_(&freeSpace), vertexIdLine_(&vertexIdLine) {}
+
+  bool inFreeSpace() const { return freeSpace_ != nullptr; }
+  /// Free space: notes that `line` names a vertex by its id alone (the first such line).
+  void recordVertexId(int line) const {
+    if (*vertexIdLine_ == 0) *vertexIdLine_ = line;
   }
 
   /// Records an off-graph position when a list was given; false when it must be an error.
@@ -99,6 +111,7 @@ class PositionResolver {
 
   /// A position given as x, y (and z on 3D roadmaps).
   VertexId position(double x, double y, double z, PositionError& error) const {
+    if (freeSpace_) return freeSpace_->at(Point{x, y, z});
     return problem_.onGrid() ? cell(x, y, error) : point(Point{x, y, z}, error);
   }
 
@@ -106,6 +119,8 @@ class PositionResolver {
   const Problem& problem_;
   std::vector<std::string>* offGraph_;
   std::optional<VertexLookup> lookup_;
+  FreeSpaceVertices* freeSpace_ = nullptr;
+  int* vertexIdLine_ = nullptr;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -140,7 +155,7 @@ Waypoint readWaypoint(const json::Source& src, const Problem& problem,
   if (v) {
     fromId = v->isInteger() && std::fabs(v->asNumber()) < 2e9 ? static_cast<VertexId>(v->asNumber())
                                                              : src.integer(*v, what() + ": v");
-    if (!problem.g().valid(fromId)) {
+    if (!resolver.inFreeSpace() && !problem.g().valid(fromId)) {
       const std::string why = what() + ": vertex " + std::to_string(fromId) + " is not in the graph (it has " +
                               std::to_string(problem.g().numVertices()) + " vertices)";
       if (!resolver.recordOffGraph(src.file, v->line(), why)) src.fail(*v, why);
@@ -150,14 +165,17 @@ Waypoint readWaypoint(const json::Source& src, const Problem& problem,
   }
   if (!x && !y) {
     if (!v) src.fail(entry, what() + " needs a position: \"x\", \"y\" or \"v\"");
-    w.v = fromId;
+    if (resolver.inFreeSpace()) resolver.recordVertexId(v->line());  // no graph to find it in
+    w.v = resolver.inFreeSpace() ? kNoVertex : fromId;
     return w;
   }
   if (!x || !y) src.fail(entry, what() + " has only one of \"x\" and \"y\"");
   const double px = number(x, "x");
   const double py = number(y, "y");
   const double pz = z ? number(z, "z") : 0.0;
-  if (v) {  // both given: they must agree (and v settles coincident roadmap vertices)
+  // Both given: they must agree (and v settles coincident roadmap vertices). In free space
+  // the ids are those of a roadmap not given, and the coordinates are the position.
+  if (v && !resolver.inFreeSpace()) {
     if (!resolver.isAt(fromId, px, py, pz))
       src.fail(*v, what() + ": vertex " + std::to_string(fromId) + " is at " +
                        resolver.positionText(fromId) + ", not at x, y");
@@ -197,7 +215,7 @@ TimedPath readJsonPath(const json::Source& src, const Problem& problem,
 }
 
 Plan readJsonPlan(const std::string& text, const std::string& file, const Problem& problem,
-                  std::vector<std::string>* offGraph) {
+                  const PositionResolver& resolver) {
   const json::Source src{file};
   const Value doc = json::parse(text, file);
   src.expect(doc, json::Type::Object, "the plan");
@@ -205,7 +223,6 @@ Plan readJsonPlan(const std::string& text, const std::string& file, const Proble
   const Value* agents = doc.find("agents");
   if (!agents) src.fail(doc, "the plan has no \"agents\"");
   src.expect(*agents, json::Type::Array, "\"agents\"");
-  const PositionResolver resolver(problem, offGraph);
   const int n = problem.numAgents();
   std::vector<std::optional<TimedPath>> paths(n);
   std::vector<int> firstLine(n, 0);
@@ -302,8 +319,7 @@ void dropPaddingAtTargets(const Problem& problem, DiscretePlan& plan) {
 }
 
 Plan readLacamPlan(const std::string& text, const std::string& file, const Problem& problem,
-                   std::vector<std::string>* offGraph) {
-  const PositionResolver resolver(problem, offGraph);
+                   const PositionResolver& resolver) {
   const int n = problem.numAgents();
   std::istringstream in(text);
   std::string line;
@@ -369,14 +385,48 @@ std::string waypointText(const Problem& problem, const Waypoint& w) {
 
 Plan readPlan(const std::string& path, const Problem& problem) { return readPlan(path, problem, nullptr); }
 
-Plan readPlan(const std::string& path, const Problem& problem, std::vector<std::string>* offGraph) {
-  const std::string text = json::readTextFile(path);
+namespace {
+
+enum class PlanFormat { Json, Lacam, CcbsLog };
+
+// The format by the file's first character: '{' JSON, '<' XML (a Continuous-CBS log), else text.
+PlanFormat planFormat(const std::string& path, const std::string& text) {
   size_t first = 0;
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) first = 3;  // byte order mark
   first = text.find_first_not_of(" \t\r\n", first);
   if (first == std::string::npos) throw InputError(path, 0, "the plan file is empty");
-  return text[first] == '{' ? readJsonPlan(text, path, problem, offGraph)
-                              : readLacamPlan(text, path, problem, offGraph);
+  return text[first] == '{' ? PlanFormat::Json : text[first] == '<' ? PlanFormat::CcbsLog : PlanFormat::Lacam;
+}
+
+}  // namespace
+
+Plan readPlan(const std::string& path, const Problem& problem, std::vector<std::string>* offGraph) {
+  const std::string text = json::readTextFile(path);
+  const PositionResolver resolver(problem, offGraph);
+  switch (planFormat(path, text)) {
+    case PlanFormat::Json: return readJsonPlan(text, path, problem, resolver);
+    case PlanFormat::Lacam: return readLacamPlan(text, path, problem, resolver);
+    case PlanFormat::CcbsLog: break;
+  }
+  return readCcbsLog(path, problem, offGraph).plan;
+}
+
+FreeSpacePlan readFreeSpacePlan(const std::string& path, const Problem& problem) {
+  const std::string text = json::readTextFile(path);
+  FreeSpaceVertices vertices(problem.g());
+  FreeSpacePlan out;
+  const PositionResolver resolver(problem, vertices, out.vertexIdLine);
+  switch (planFormat(path, text)) {
+    case PlanFormat::Json: out.plan = readJsonPlan(text, path, problem, resolver); break;
+    case PlanFormat::Lacam: out.plan = readLacamPlan(text, path, problem, resolver); break;
+    case PlanFormat::CcbsLog:  // Continuous-CBS's (i, j) are a roadmap node's x, y
+      out.plan = readCcbsLog(path, problem, [&](double i, double j) { return vertices.at(Point{i, j, 0}); },
+                             nullptr)
+                     .plan;
+      break;
+  }
+  out.graph = vertices.motionGraph(out.plan);
+  return out;
 }
 
 std::string jsonPlanText(const Problem& problem, const Plan& plan) {

@@ -5,7 +5,10 @@
 //     Discrete plans have one entry per time step; continuous plans carry real t.
 // (b) the LaCAM / mapf-visualizer text format: optional key=value header lines, a
 //     "solution=" line, then "t:(x,y),(x,y),...," per time step (x = column).
-// readPlan() recognises the format by content.
+// (c) a Continuous-CBS log (XML, io/ccbs_xml.hpp: the one `mapf solve --ccbs-log` writes,
+//     or Continuous-CBS's own): each agent's <section>s, positions as (i, j) = (row, column)
+//     on grids and a node's (x, y) on roadmaps.
+// readPlan() recognises the format by content: '{' JSON, '<' XML, else text.
 //
 // Reading rules:
 // - JSON: every agent of the problem appears exactly once, by "id", in any order. A path is
@@ -39,6 +42,22 @@ Plan readPlan(const std::string& path, const Problem& problem);
 /// waypoint gets kNoVertex. Such a plan cannot be carried out: `mapf validate` reports it
 /// invalid (exit 1) with these reasons, where a malformed file is bad input (exit 2).
 Plan readPlan(const std::string& path, const Problem& problem, std::vector<std::string>* offGraph);
+
+/// A plan read in free space (a scene without a roadmap): its positions are the vertices of
+/// a graph of its own, and its moves are the edges (io/free_space_vertices.hpp).
+struct FreeSpacePlan {
+  Graph graph;  ///< the problem's vertices, then every other position of the plan; its moves
+  Plan plan;    ///< the plan on `graph`
+  /// The line of the first waypoint that names a vertex by its id alone ("v" without x, y),
+  /// which needs the roadmap the id is of; 0 when every waypoint has coordinates.
+  int vertexIdLine = 0;
+};
+
+/// Reads a plan in any of the formats above without resolving its positions to a roadmap:
+/// problem.g() holds only the agents' starts and goals (roadmaps::endpointGraph), and every
+/// other position of the plan becomes a vertex. Vertex ids written next to coordinates are
+/// ignored. Throws InputError (file:line) on malformed files.
+FreeSpacePlan readFreeSpacePlan(const std::string& path, const Problem& problem);
 
 /// Writes mapf's JSON plan, one agent per line: "t", "x", "y" on grids; "t", "x", "y"[, "z"],
 /// "v" on roadmaps; integral times as integers, others at round-trip precision.

@@ -16,6 +16,14 @@ VertexId vertexAt(const Graph& g, const Point& p) {
   return kNoVertex;
 }
 
+std::shared_ptr<const Graph> endpointGraph(const Scene& scene) {
+  auto g = std::make_shared<Graph>(scene.dimension);
+  for (const SceneAgent& a : scene.agents)
+    for (const Point& p : {a.start, a.goal})
+      if (vertexAt(*g, p) == kNoVertex) g->addVertex(p);
+  return g;
+}
+
 Problem makeSceneProblem(const Scene& scene, std::shared_ptr<const Graph> roadmap) {
   if (roadmap->dimension() != scene.dimension)
     throw InputError(scene.file, 0,

@@ -15,6 +15,10 @@ namespace mapf::roadmaps {
 /// Throws InputError(scene file, agent line) when the roadmap has no vertex at an agent's
 /// start or goal, or its dimension differs from the scene's.
 Problem makeSceneProblem(const Scene& scene, std::shared_ptr<const Graph> roadmap);
+/// A graph of the scene's agents' starts and goals alone (one vertex per distinct point, no
+/// edges): the graph of makeSceneProblem before any roadmap, for a plan that brings its own
+/// positions (io/plan_io.hpp readFreeSpacePlan).
+std::shared_ptr<const Graph> endpointGraph(const Scene& scene);
 /// The vertex at p (within 1e-9 in every coordinate), or kNoVertex.
 VertexId vertexAt(const Graph& g, const Point& p);
 
