@@ -31,7 +31,7 @@ in a web browser) with a time label. 3D scenes are drawn as their x-y projection
   --scene S            a scene file; a plan on it needs the roadmap it was solved on
                        (--roadmap; without it the default roadmap is built, as solve does)
   --roadmap R.graphml  roadmap edges to draw
-  --plan P.json        a plan (mapf JSON or LaCAM text)
+  --plan P.json        a plan (mapf JSON, LaCAM text or a Continuous-CBS log)
   --animate            animated SVG
   --radius R           agents' radius on grid maps (drawing only; default 0.3)
   -o, --out OUT.svg    the file to write
