@@ -416,6 +416,25 @@ TEST(ContinuousValidator, WrongDurationIsAnError) {
   EXPECT_NEAR(r.fuel, 2, kEps);
 }
 
+TEST(ContinuousValidator, AnEdgeThatNoFiniteTimeTraversesIsAnError) {
+  // Points this far apart are an infinite distance apart in doubles: no move along the edge
+  // takes its weight / speed, however long it lasts.
+  auto g = std::make_shared<Graph>(2);
+  g->addVertex({0, 0, 0});
+  g->addVertex({1e308, -1e308, 0});
+  g->addEdge(0, 1);
+  ASSERT_TRUE(std::isinf(*g->edgeWeight(0, 1)));
+  std::vector<Agent> agents(1);
+  agents[0].start = 0;
+  agents[0].goal = 1;
+  agents[0].radius = 0.5;
+  const Problem p = makeGraphProblem(g, agents);
+  const ValidationReport r = validateTimedPlan(p, Plan{{{{0, 0}, {1e308, 1}}}});
+  EXPECT_FALSE(r.valid);
+  EXPECT_TRUE(hasErrorContaining(r, "takes 1e+308, but the edge (weight inf) takes inf"))
+      << (r.errors.empty() ? "" : r.errors[0]);
+}
+
 TEST(ContinuousValidator, NonEdgeMoveIsAnError) {
   Problem p = gridProblem(emptyGrid(2, 2, 4), {{0, 0}}, {{1, 1}}, {0});
   Plan plan{{{{0, at(p, 0, 0)}, {std::sqrt(2.0), at(p, 1, 1)}}}};

@@ -92,7 +92,10 @@ class PathChecker {
       return;
     }
     const double expected = *w / agent.speed, actual = b.t - a.t;
-    if (std::fabs(actual - expected) > options_.durationTolerance * std::max(1.0, expected))
+    // An infinite expected duration (an edge between points too far apart for doubles) is
+    // never kept to: the tolerance would be infinite too.
+    if (!std::isfinite(expected) ||
+        std::fabs(actual - expected) > options_.durationTolerance * std::max(1.0, expected))
       fail(moveText(a, b) + " takes " + num(actual) + ", but the edge (weight " + num(*w) +
            ") takes " + num(expected) + " at speed " + num(agent.speed));
   }
