@@ -159,6 +159,17 @@ TEST(ToolValidateFreeSpace, MovesMustTakeTheirLengthAtTheAgentsSpeed) {
   EXPECT_TRUE(has(r.out, "takes 4, but the edge")) << r.out;
 }
 
+TEST(ToolValidateFreeSpace, PointAgentsInWholeTimeStepsMoveAtTheirSpeedToo) {
+  // With --radius 0 and times 0, 1, ... the plan looks discrete, but without a roadmap a step
+  // is no edge: agent 0 may not cross the scene in one time unit.
+  const std::string plan = writePlan("jump.json",
+                                     "{\"agents\": [{\"id\": 0, \"path\": [{\"t\": 0, \"x\": 0.5, \"y\": 4.5}, "
+                                     "{\"t\": 1, \"x\": 9.5, \"y\": 5.5}]}]}\n");
+  const auto r = validateWithoutRoadmap(plan, " -k 1 --radius 0");
+  EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+  EXPECT_TRUE(has(r.out, "takes 1, but the edge (weight 9.055385138) takes 9.055385138 at speed 1")) << r.out;
+}
+
 TEST(ToolValidateFreeSpace, APlanOfVertexIdsWithoutARoadmapIsBadInputInOneLine) {
   const std::string plan = writePlan("ids.json",
                                      "{\"agents\": [{\"id\": 0, \"path\": [{\"t\": 0, \"v\": 200}]},\n"

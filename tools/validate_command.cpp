@@ -95,7 +95,8 @@ int runValidate(int argc, char** argv, int first) {
                               : readPlan(*args.get("--plan"), problem, &offGraph);
 
   ValidateOptions options;
-  options.continuous = args.has("--continuous");
+  // In free space no graph makes a time step one move: every move takes its length / speed.
+  options.continuous = args.has("--continuous") || freeSpace;
   // A plan through cells or vertices the graph does not have cannot be carried out; the
   // validators need positions on the graph, so it is reported with those reasons alone.
   ValidationReport report;
