@@ -20,7 +20,11 @@ using mapf::testing::benchmarkData;
 
 namespace {
 
-SolveResult runCcbs(const Problem& p, double seconds = 20,
+// A safety net, not a measure: the searches take seconds at most, and a loaded machine under
+// the sanitizers must never fail them for want of time.
+constexpr double kEnough = 300;  // seconds
+
+SolveResult runCcbs(const Problem& p, double seconds = kEnough,
                     std::vector<std::pair<std::string, std::string>> params = {}) {
   registerBuiltinSolvers();
   auto s = makeSolver("ccbs");
@@ -118,7 +122,7 @@ TEST(SolversCcbs, CorridorSwapUsesBypass) {
   for (auto [a, b] : {std::pair{0, 1}, {1, 2}, {0, 3}, {3, 2}}) g->addEdge(a, b), g->addEdge(b, a);
   Problem p = makeGraphProblem(g, {Agent{0, 2, 0.25, 1}, Agent{2, 0, 0.25, 1}});
   for (const char* ds : {"on", "off"}) {
-    SolveResult r = runCcbs(p, 20, {{"disjoint_splitting", ds}});
+    SolveResult r = runCcbs(p, kEnough, {{"disjoint_splitting", ds}});
     expectValid(p, r);
     EXPECT_NEAR(r.costs.soc, 2 + 2 * std::sqrt(2.0), 1e-9) << ds;
   }
@@ -150,14 +154,14 @@ TEST(SolversCcbs, PointAgentsCorridorSwap) {
   for (auto [a, b] : {std::pair{0, 1}, {1, 2}, {0, 3}, {3, 2}}) g->addEdge(a, b), g->addEdge(b, a);
   Problem p = makeGraphProblem(g, {Agent{0, 2, 0, 1}, Agent{2, 0, 0.25, 1}});
   for (const char* ds : {"on", "off"}) {
-    SolveResult r = runCcbs(p, 20, {{"disjoint_splitting", ds}});
+    SolveResult r = runCcbs(p, kEnough, {{"disjoint_splitting", ds}});
     expectValid(p, r);
     EXPECT_NEAR(r.costs.soc, 2 + 2 * std::sqrt(2.0), 1e-9) << ds;
   }
   // Two points: the same (each leaves its source long before the other arrives there).
   p.agents[1].radius = 0;
   for (const char* ds : {"on", "off"}) {
-    SolveResult r = runCcbs(p, 30, {{"disjoint_splitting", ds}});
+    SolveResult r = runCcbs(p, kEnough, {{"disjoint_splitting", ds}});
     expectValid(p, r);
     EXPECT_NEAR(r.costs.soc, 2 + 2 * std::sqrt(2.0), 1e-9) << ds;
   }
@@ -187,12 +191,12 @@ TEST(SolversCcbs, OptionsAgreeOnOptimum) {
   for (const char* ds : {"on", "off"})
     for (const char* card : {"on", "off"})
       for (const char* h : {"on", "off"}) {
-        SolveResult r = runCcbs(p, 20, {{"disjoint_splitting", ds}, {"cardinal", card}, {"heuristic", h}});
+        SolveResult r = runCcbs(p, kEnough, {{"disjoint_splitting", ds}, {"cardinal", card}, {"heuristic", h}});
         expectValid(p, r);
         if (ref < 0) ref = r.costs.soc;
         EXPECT_NEAR(r.costs.soc, ref, 1e-6) << ds << card << h;
       }
-  SolveResult nb = runCcbs(p, 20, {{"bypass", "off"}});
+  SolveResult nb = runCcbs(p, kEnough, {{"bypass", "off"}});
   expectValid(p, nb);
   EXPECT_NEAR(nb.costs.soc, ref, 1e-6);
 }
@@ -215,13 +219,13 @@ TEST(SolversCcbs, OptionsAgreeOnOptimumOnARoadmap) {
         EXPECT_NEAR(r.costs.soc, ref, 1e-6) << ds << card << h << bp;
       }
   for (const char* ds : {"on", "off"}) {
-    SolveResult r = runCcbs(p, 20, {{"target", "off"}, {"disjoint_splitting", ds}});
+    SolveResult r = runCcbs(p, kEnough, {{"target", "off"}, {"disjoint_splitting", ds}});
     expectValid(p, r);
     EXPECT_NEAR(r.costs.soc, ref, 1e-6) << "target off " << ds;
-    SolveResult f = runCcbs(p, 20, {{"full_delay", "off"}, {"disjoint_splitting", ds}});
+    SolveResult f = runCcbs(p, kEnough, {{"full_delay", "off"}, {"disjoint_splitting", ds}});
     expectValid(p, f);
     EXPECT_NEAR(f.costs.soc, ref, 1e-6) << "full_delay off " << ds;
-    SolveResult w = runCcbs(p, 20, {{"swap", "on"}, {"linger", "on"}, {"disjoint_splitting", ds}});
+    SolveResult w = runCcbs(p, kEnough, {{"swap", "on"}, {"linger", "on"}, {"disjoint_splitting", ds}});
     expectValid(p, w);
     EXPECT_NEAR(w.costs.soc, ref, 1e-6) << "swap, linger " << ds;
   }
@@ -239,7 +243,7 @@ TEST(SolversCcbs, SwapAlongALongChainOfTheSparseRoadmap) {
   Problem p = makeGraphProblem(g, {all[4], all[17]});
   for (const char* fd : {"on", "off"})
     for (const char* sw : {"on", "off"}) {
-      SolveResult r = runCcbs(p, 20, {{"full_delay", fd}, {"swap", sw}, {"linger", sw}});
+      SolveResult r = runCcbs(p, kEnough, {{"full_delay", fd}, {"swap", sw}, {"linger", sw}});
       ASSERT_EQ(r.status, SolveStatus::Solved) << fd << sw;
       expectValid(p, r);
       EXPECT_NEAR(r.costs.soc, 212.81335181543821, 1e-6) << fd << sw;
@@ -343,7 +347,7 @@ TEST(SolversCcbs, RandomSmallInstancesAgreeAcrossOptions) {
     };
     double ref = -1;
     for (const auto& cfg : configs) {
-      SolveResult r = runCcbs(p, 10, cfg);
+      SolveResult r = runCcbs(p, kEnough, cfg);
       if (r.status == SolveStatus::Infeasible) {
         EXPECT_TRUE(ref < 0) << "infeasible for one configuration only";
         ref = -2;

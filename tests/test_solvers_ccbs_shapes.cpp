@@ -18,7 +18,11 @@ namespace geo = mapf::geometry;
 
 namespace {
 
-SolveResult runCcbs(const Problem& p, double seconds = 20) {
+// A safety net, not a measure: the searches take seconds at most, and a loaded machine under
+// the sanitizers must never fail them for want of time.
+constexpr double kEnough = 300;  // seconds
+
+SolveResult runCcbs(const Problem& p, double seconds = kEnough) {
   registerBuiltinSolvers();
   geo::registerCcbsShapes();
   auto s = makeSolver("ccbs");
