@@ -26,6 +26,20 @@ if(MAPF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The fuzz targets of tests/fuzz (tests/fuzz/run.sh): libFuzzer comes with Clang, and every
+# library is built with its coverage instrumentation and the sanitizers, so a finding in any
+# of them (not only in the targets' own code) is seen.
+option(MAPF_FUZZ "Build the libFuzzer targets of tests/fuzz (needs Clang)" OFF)
+if(MAPF_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MAPF_FUZZ needs Clang, whose libFuzzer the fuzz targets link, but the C++ "
+                        "compiler is ${CMAKE_CXX_COMPILER_ID} (${CMAKE_CXX_COMPILER}). Configure a "
+                        "fresh build folder with -DCMAKE_CXX_COMPILER=clang++ (tests/fuzz/run.sh does).")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # lib/: the model, file formats, validation and the discrete and continuous solvers.
 # Only the standard library and tinyxml2 (GraphML / Continuous-CBS XML) are needed here.
@@ -106,6 +120,9 @@ if(MAPF_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE MAPF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  # The fuzz targets' code is in the suite (test_fuzz_regressions.cpp replays the reproducers
+  # through it); their libFuzzer entry point is not.
+  list(FILTER MAPF_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/fuzz_main\\.cpp$")
   add_executable(mapf_tests ${MAPF_TEST_SOURCES})
   target_include_directories(mapf_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(mapf_tests PRIVATE mapf_core mapf_tool_lib GTest::gtest GTest::gtest_main)
@@ -193,6 +210,10 @@ string(REGEX REPLACE "/$" "" MAPF_PC_PREFIX_FROM_PCDIR "${MAPF_PC_PREFIX_FROM_PC
 configure_file(${PROJECT_SOURCE_DIR}/cmake/mapf-core.pc.in ${PROJECT_BINARY_DIR}/mapf-core.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/mapf-core.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+
+if(MAPF_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # python/: the Python bindings (`import mapf`, pybind11); docs/python.md.
 option(MAPF_PYTHON "Build the Python bindings" OFF)

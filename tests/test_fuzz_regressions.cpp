@@ -1,0 +1,93 @@
+// The fuzz targets' reproducers, replayed in the normal suite (and under ASan/UBSan in
+// build-asan): every input in tests/fuzz/regressions/<target>/ once crashed, hung, leaked or
+// broke the bad-input contract; each goes through its target again (tests/fuzz/targets/),
+// which must read it or reject it with a one-line InputError "FILE:LINE: what". The targets'
+// hand-made seeds (tests/fuzz/seeds/) go through them too.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fuzz/fuzz_support.hpp"
+#include "fuzz/fuzz_targets.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using mapf::fuzz::ContractBreach;
+
+const fs::path kFuzzDir = fs::path(MAPF_SOURCE_DIR) / "tests" / "fuzz";
+
+std::string contents(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<fs::path> filesIn(const fs::path& dir) {
+  std::vector<fs::path> out;
+  if (!fs::is_directory(dir)) return out;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir))
+    if (e.is_regular_file()) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// Runs every file of tests/fuzz/<folder>/<target>/ through its target; returns how many.
+int replay(const std::string& folder, const mapf::fuzz::Target& target) {
+  int n = 0;
+  for (const fs::path& f : filesIn(kFuzzDir / folder / target.name)) {
+    SCOPED_TRACE(f.string());
+    try {
+      target.run(contents(f));
+    } catch (const ContractBreach& e) {
+      ADD_FAILURE() << e.what();
+    }
+    ++n;
+  }
+  return n;
+}
+
+class FuzzTarget : public ::testing::TestWithParam<mapf::fuzz::Target> {};
+
+TEST_P(FuzzTarget, ReadsEveryReproducerCleanly) {
+  if (replay("regressions", GetParam()) == 0) GTEST_SKIP() << "no reproducers for this target";
+}
+
+TEST_P(FuzzTarget, ReadsItsSeedsCleanly) {
+  if (replay("seeds", GetParam()) == 0) GTEST_SKIP() << "no hand-made seeds for this target";
+}
+
+INSTANTIATE_TEST_SUITE_P(, FuzzTarget, ::testing::ValuesIn(mapf::fuzz::kTargets),
+                         [](const ::testing::TestParamInfo<mapf::fuzz::Target>& info) {
+                           return std::string(info.param.name);
+                         });
+
+TEST(FuzzRegressions, EveryFolderBelongsToATarget) {
+  for (const char* folder : {"regressions", "seeds"}) {
+    if (!fs::is_directory(kFuzzDir / folder)) continue;
+    for (const fs::directory_entry& e : fs::directory_iterator(kFuzzDir / folder))
+      EXPECT_NE(mapf::fuzz::findTarget(e.path().filename().string()), nullptr)
+          << e.path() << " is not named after a target of tests/fuzz/fuzz_targets.hpp";
+  }
+}
+
+// The check the reproducers are held to fails on what the tool could not print as
+// "FILE:LINE: what": another exception, or a message without its file or of several lines.
+TEST(FuzzRegressions, TheContractCheckRejectsOtherExceptionsAndBadMessages) {
+  using mapf::InputError;
+  using mapf::fuzz::readCleanly;
+  EXPECT_NO_THROW(readCleanly([] {}));
+  EXPECT_NO_THROW(readCleanly([] { throw InputError("f.map", 3, "bad row"); }));
+  EXPECT_THROW(readCleanly([] { throw std::out_of_range("vector"); }), ContractBreach);
+  EXPECT_THROW(readCleanly([] { throw InputError("", 3, "no file"); }), ContractBreach);
+  EXPECT_THROW(readCleanly([] { throw InputError("f.json", 2, "unknown key \"a\nb\""); }), ContractBreach);
+}
+
+}  // namespace
