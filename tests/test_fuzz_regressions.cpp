@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,11 @@
 
 #include "fuzz/fuzz_support.hpp"
 #include "fuzz/fuzz_targets.hpp"
+
+namespace mapf::fuzz {
+// Test names and ctest's list show the target's name, not its bytes.
+void PrintTo(const Target& t, std::ostream* os) { *os << t.name; }
+}  // namespace mapf::fuzz
 
 namespace {
 
@@ -79,7 +85,8 @@ TEST(FuzzRegressions, EveryFolderBelongsToATarget) {
 }
 
 // The check the reproducers are held to fails on what the tool could not print as
-// "FILE:LINE: what": another exception, or a message without its file or of several lines.
+// "FILE:LINE: what": another exception, or a message without its file. (A message of several
+// lines it also rejects; InputError no longer makes one, see below.)
 TEST(FuzzRegressions, TheContractCheckRejectsOtherExceptionsAndBadMessages) {
   using mapf::InputError;
   using mapf::fuzz::readCleanly;
@@ -87,7 +94,18 @@ TEST(FuzzRegressions, TheContractCheckRejectsOtherExceptionsAndBadMessages) {
   EXPECT_NO_THROW(readCleanly([] { throw InputError("f.map", 3, "bad row"); }));
   EXPECT_THROW(readCleanly([] { throw std::out_of_range("vector"); }), ContractBreach);
   EXPECT_THROW(readCleanly([] { throw InputError("", 3, "no file"); }), ContractBreach);
-  EXPECT_THROW(readCleanly([] { throw InputError("f.json", 2, "unknown key \"a\nb\""); }), ContractBreach);
+}
+
+}  // namespace
+
+namespace {
+
+// Found by fuzzing (shape_spec, then every text reader): messages quote the input, and a
+// line break or control character in it split the one-line message or reached the terminal.
+TEST(FuzzRegressions, InputErrorMessagesStayOnOneLine) {
+  const mapf::InputError e("f.json", 2, "unknown key \"a\nb\r\x1b[31m\tc\x7f\"");
+  EXPECT_EQ(std::string(e.what()), "f.json:2: unknown key \"a\\nb\\r\\x1b[31m\tc\\x7f\"");
+  EXPECT_EQ(std::string(mapf::InputError("f.map", 0, "caf\xc3\xa9").what()), "f.map: caf\xc3\xa9");
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ dicts() {
 }
 
 run_one() {
-  local t=$1 exe=$build/fuzz/fuzz_$1
+  local t=$1 exe=$build/fuzz/fuzz_$1 start=$SECONDS
   mkdir -p "$build/corpus/$t" "$build/findings/$t" "$build/dicts"
   (cd "$here/dicts" && cat $(dicts "$t")) >"$build/dicts/$t.dict"
   local corpora=("$build/corpus/$t" "$build/seeds/$t")
@@ -61,12 +61,13 @@ run_one() {
     -dict="$build/dicts/$t.dict" -artifact_prefix="$build/findings/$t/" -print_final_stats=1 \
     "${corpora[@]}" >"$build/logs/$t.log" 2>&1
   echo $? >"$build/logs/$t.rc"
+  echo $((SECONDS - start)) >"$build/logs/$t.seconds"
 }
 
 mkdir -p "$build/logs"
 for t in "${targets[@]}"; do
   [ -x "$build/fuzz/fuzz_$t" ] || { echo "run.sh: no fuzz target $t (targets: ${all[*]})" >&2; exit 2; }
-  rm -f "$build/logs/$t.log" "$build/logs/$t.rc"
+  rm -f "$build/logs/$t".{log,rc,seconds}
 done
 running=0
 for t in "${targets[@]}"; do
@@ -81,7 +82,7 @@ printf '%-14s %12s %8s  %s\n' target executions seconds findings
 for t in "${targets[@]}"; do
   log=$build/logs/$t.log
   execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}')
-  secs=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | awk '{print $5}')
+  secs=$(cat "$build/logs/$t.seconds" 2>/dev/null)
   findings=$(grep -oE '^(==[0-9]+==ERROR: [A-Za-z]+: [a-zA-Z-]+|SUMMARY: [A-Za-z]+: .*|.*Test unit written to .*|fuzz [a-z_]+: .*)' "$log" |
              head -n 4 | paste -sd ';' -)
   rc=$(cat "$build/logs/$t.rc" 2>/dev/null || echo '?')

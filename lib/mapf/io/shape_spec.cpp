@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 
 namespace mapf {
 
@@ -41,7 +42,13 @@ std::vector<P3> toPoints(const std::vector<std::vector<double>>& pts, size_t dim
     if (pts[i].size() != dim)
       throw ShapeSpecError(type + " point " + std::to_string(i) + " must have " +
                            std::to_string(dim) + " coordinates");
-    for (double c : pts[i]) requireFinite(c, "a " + type + " point");
+    double sum = 0;
+    for (double c : pts[i]) {
+      requireFinite(c, "a " + type + " point");
+      sum += c;
+    }
+    // geometry's Shape checks the sum (which overflows for coordinates near the largest double)
+    requireFinite(sum, "a " + type + " point");
     out.push_back({pts[i][0], pts[i][1], dim == 3 ? pts[i][2] : 0});
   }
   return out;
@@ -88,19 +95,35 @@ std::vector<P3> convexPolygon(std::vector<P3> pts) {
   return pts;
 }
 
-/// Whether some four of the points span a volume (exact test on the given coordinates).
+/// Whether the points span a volume. geometry's convex hull (convexHull3) takes a set for flat
+/// when no point is farther than 1e-12 of its extent (at least 1) from the plane through the
+/// first point along the directions of largest spread; the same measure is taken here with a
+/// margin of 100 times that, so that a mesh accepted here is a solid there despite rounding
+/// (an exact test on the coordinates accepted nearly flat sets that the hull called flat).
 bool hasVolume(const std::vector<P3>& pts) {
-  size_t i = 1;
-  while (i < pts.size() && norm(sub(pts[i], pts[0])) == 0) ++i;
-  if (i == pts.size()) return false;
-  const P3 u = sub(pts[i], pts[0]);
-  size_t j = i + 1;
-  while (j < pts.size() && norm(cross(u, sub(pts[j], pts[0]))) == 0) ++j;
-  if (j >= pts.size()) return false;
-  const P3 n = cross(u, sub(pts[j], pts[0]));
-  for (const P3& p : pts)
-    if (dot(n, sub(p, pts[0])) != 0) return true;
-  return false;
+  const P3& p0 = pts[0];
+  // The point that is farthest by `measure`, and its measure.
+  const auto farthest = [&](auto measure) {
+    size_t best = 0;
+    double dist = -1;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const double d = measure(sub(pts[i], p0));
+      if (d > dist) dist = d, best = i;
+    }
+    return std::pair<size_t, double>(best, dist);
+  };
+  const auto scaled = [](const P3& a, double k) { return P3{a[0] * k, a[1] * k, a[2] * k}; };
+  const auto [i1, d1] = farthest([](const P3& q) { return norm(q); });
+  const double eps = 100 * 1e-12 * std::max(1.0, d1);
+  if (!(d1 > eps)) return false;  // also when the extent overflows
+  const P3 u = scaled(sub(pts[i1], p0), 1 / d1);
+  const auto offLine = [&](const P3& q) { return sub(q, scaled(u, dot(q, u))); };
+  const auto [i2, d2] = farthest([&](const P3& q) { return norm(offLine(q)); });
+  if (!(d2 > eps)) return false;
+  const P3 w = offLine(sub(pts[i2], p0));
+  const P3 n = cross(u, scaled(w, 1 / norm(w)));
+  const double d3 = farthest([&](const P3& q) { return std::abs(dot(q, n)); }).second;
+  return d3 > eps;
 }
 
 }  // namespace

@@ -49,7 +49,8 @@ bool mddsDependent(const StepGraph& /*g*/, const Mdd& a, const Mdd& b, const Rul
     next.clear();
     const int nb = lb.width(t);
     seen.assign(static_cast<size_t>(la.width(t)) * nb, 0);
-    for (auto [i, j] : level) {
+    for (const std::pair<int, int>& ij : level) {
+      const int i = ij.first, j = ij.second;  // not a structured binding: the lambdas capture j
       const VertexId u = la.vertex(t - 1, i), w = lb.vertex(t - 1, j);
       la.forKids(t - 1, i, [&](int i2) {
         const VertexId u2 = la.vertex(t, i2);

@@ -1,5 +1,5 @@
-// io/ccbs_xml: Continuous-CBS's grid maps (made into a grid graph with 32 neighbours, the
-// most that a config's connectedness asks for), task files (agents on a 4 x 3 grid with
+// io/ccbs_xml: Continuous-CBS's grid maps (made into a grid graph with 8 neighbours, as
+// the movingai_map target does), task files (agents on a 4 x 3 grid with
 // obstacles and on the example roadmap, all of them and the first two), config files, and
 // logs of the example grid and roadmap problems.
 #include <mapf/io/ccbs_xml.hpp>
@@ -18,7 +18,7 @@ const std::string kExamples = "data/benchmarks/ccbs/Examples/";
 void ccbsMap(const std::string& data) {
   const std::string path = writeInput("input.xml", data);
   readCleanly([&] { isCcbsGridMap(path); });
-  readCleanly([&] { Grid(readCcbsMap(path), 32); });
+  readCleanly([&] { Grid(readCcbsMap(path), 8); });
 }
 
 void ccbsTask(const std::string& data) {

@@ -1,5 +1,6 @@
-// io/movingai: a .map becomes a grid graph as loadGrid builds it (with 32 neighbours, whose
-// edges check the most cells); a .scen becomes agents on a fixed 8 x 8 map with obstacles.
+// io/movingai: a .map becomes a grid graph as loadGrid builds it (8 neighbours: diagonal
+// moves check the cells beside them; 32 made a run ten times slower for the same reader
+// code); a .scen becomes agents on a fixed 8 x 8 map with obstacles.
 #include <mapf/io/grid_problem.hpp>
 #include <mapf/io/movingai.hpp>
 
@@ -10,7 +11,7 @@ namespace mapf::fuzz {
 
 void movingAiMap(const std::string& data) {
   const std::string path = writeInput("input.map", data);
-  readCleanly([&] { loadGrid(path, 32); });
+  readCleanly([&] { loadGrid(path, 8); });
 }
 
 void movingAiScen(const std::string& data) {
