@@ -260,6 +260,15 @@ TEST(CcbsXml, ReadsContinuousCbsLogAndItsPlanIsValid) {
     EXPECT_NEAR(log.plan.paths[i].back().t, log.durations[i], 1e-9);
 }
 
+// Seen while writing the ccbs_log fuzz target, which reports it under UBSan: a section's row
+// of 1e300 was converted to int before the bounds check (undefined behaviour); it is a
+// position off the map.
+TEST(CcbsXml, ALogSectionFarOutsideTheGridIsNotAVertex) {
+  const Problem p = loadCcbsGridProblem(kCcbs + "Examples/grid_map.xml", kCcbs + "Examples/grid_task.xml");
+  const std::string log = kSource + "/tests/fuzz/regressions/ccbs_log/section-row-beyond-int";
+  EXPECT_EQ(errorLine([&] { readCcbsLog(log, p); }, log, "section's position is not a vertex"), 7);
+}
+
 TEST(CcbsXml, WrittenLogHasContinuousCbsLayoutAndReadsBack) {
   const CcbsConfig config = readCcbsConfig(kCcbs + "Examples/config.xml");
   Problem p = loadCcbsGridProblem(kCcbs + "Examples/grid_map.xml", kCcbs + "Examples/grid_task.xml",

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -42,7 +43,10 @@ const std::string& inputDir() {
 
 std::string writeInput(const std::string& name, const std::string& data) {
   const std::string path = inputDir() + "/" + name;
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  // A new file, not the old one truncated: ext4 writes a truncated and rewritten file through
+  // to the disk when it is closed, which made a run twenty times slower.
+  std::remove(path.c_str());
+  std::ofstream out(path, std::ios::binary);
   out.write(data.data(), static_cast<std::streamsize>(data.size()));
   if (!out) throw std::runtime_error("fuzz: cannot write " + path);
   return path;

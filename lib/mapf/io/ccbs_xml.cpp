@@ -506,6 +506,9 @@ VertexId vertexAtCoordinates(const Problem& problem, double i, double j) {
   if (problem.onGrid()) {
     const double ri = std::round(i), rj = std::round(j);
     if (std::fabs(ri - i) > 1e-9 || std::fabs(rj - j) > 1e-9) return kNoVertex;
+    // Outside the map before the conversion to int, which is undefined beyond an int's range.
+    const GridMap& map = problem.grid->map();
+    if (ri < 0 || rj < 0 || ri >= map.height() || rj >= map.width()) return kNoVertex;
     return problem.grid->vertexAt(int(rj), int(ri));
   }
   const Graph& g = problem.g();
