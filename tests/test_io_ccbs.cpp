@@ -266,7 +266,7 @@ TEST(CcbsXml, ReadsContinuousCbsLogAndItsPlanIsValid) {
 TEST(CcbsXml, ALogSectionFarOutsideTheGridIsNotAVertex) {
   const Problem p = loadCcbsGridProblem(kCcbs + "Examples/grid_map.xml", kCcbs + "Examples/grid_task.xml");
   const std::string log = kSource + "/tests/fuzz/regressions/ccbs_log/section-row-beyond-int";
-  EXPECT_EQ(errorLine([&] { readCcbsLog(log, p); }, log, "section's position is not a vertex"), 7);
+  EXPECT_EQ(errorLine([&] { readCcbsLog(log, p); }, log, "is not a free cell of the map"), 7);
 }
 
 TEST(CcbsXml, WrittenLogHasContinuousCbsLayoutAndReadsBack) {
