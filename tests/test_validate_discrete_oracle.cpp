@@ -1,6 +1,5 @@
-// The discrete validator against a brute-force reading of the paper's definitions on many
-// small random plans: every pair, every ordered pair and every subset of agents is tried at
-// every step, with no grouping, no hashing and no rotation search.
+// The discrete validator against a brute-force reading of the paper's definitions
+// (discrete_oracle.hpp) on many small random plans.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,100 +13,11 @@
 #include <mapf/model/problem.hpp>
 #include <mapf/validate/discrete_validator.hpp>
 
+#include "discrete_oracle.hpp"
+
 using namespace mapf;
 
 namespace {
-
-struct Oracle {
-  const DiscretePlan& plan;
-  AtTarget atTarget;
-
-  int n() const { return int(plan.paths.size()); }
-  int horizon() const {
-    int h = 0;
-    for (const DiscretePath& p : plan.paths) h = std::max(h, int(p.size()) - 1);
-    return h;
-  }
-  bool present(int i, int t) const {
-    return t < int(plan.paths[i].size()) || atTarget == AtTarget::Stay;
-  }
-  VertexId at(int i, int t) const {
-    const DiscretePath& p = plan.paths[i];
-    return p[std::min(t, int(p.size()) - 1)];
-  }
-  bool moved(int i, int t) const {
-    return present(i, t - 1) && present(i, t) && at(i, t - 1) != at(i, t);
-  }
-
-  // "kind[agents]@t" for every conflict of every kind.
-  std::vector<std::string> conflicts() const {
-    std::vector<std::string> out;
-    auto add = [&](const char* kind, std::vector<int> agents, int t) {
-      std::string s = std::string(kind) + "[";
-      for (size_t k = 0; k < agents.size(); ++k) s += (k ? "," : "") + std::to_string(agents[k]);
-      out.push_back(s + "]@" + std::to_string(t));
-    };
-    for (int t = 0; t <= horizon(); ++t) {
-      for (int i = 0; i < n(); ++i)
-        for (int j = i + 1; j < n(); ++j)
-          if (present(i, t) && present(j, t) && at(i, t) == at(j, t)) add("vertex", {i, j}, t);
-      if (t == 0) continue;
-      for (int i = 0; i < n(); ++i)
-        for (int j = 0; j < n(); ++j) {
-          if (i == j) continue;
-          const bool sameMove = moved(i, t) && moved(j, t) && at(i, t - 1) == at(j, t - 1) &&
-                                at(i, t) == at(j, t);
-          if (i < j && sameMove) add("edge", {i, j}, t);
-          if (moved(j, t) && present(i, t - 1) && at(j, t) == at(i, t - 1))
-            add("following", {j, i}, t);
-          const bool exchange = moved(i, t) && moved(j, t) && at(i, t - 1) == at(j, t) &&
-                                at(j, t - 1) == at(i, t);
-          if (i < j && exchange) add("swapping", {i, j}, t);
-        }
-      for (unsigned mask = 0; mask < (1u << n()); ++mask)
-        if (rotates(mask, t)) {
-          std::vector<int> agents;
-          for (int i = 0; i < n(); ++i)
-            if (mask & (1u << i)) agents.push_back(i);
-          add("cycle", agents, t);
-        }
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-  }
-
-  // The agents of `mask` (>= 3) all move, from distinct vertices, and each enters the vertex
-  // another one left, so that following "who left my new vertex" visits all of them.
-  bool rotates(unsigned mask, int t) const {
-    std::map<VertexId, int> leftBy;  // vertex at t-1 -> agent
-    for (int i = 0; i < n(); ++i) {
-      if (!(mask & (1u << i))) continue;
-      if (!moved(i, t) || leftBy.count(at(i, t - 1))) return false;
-      leftBy[at(i, t - 1)] = i;
-    }
-    if (leftBy.size() < 3) return false;
-    const int first = leftBy.begin()->second;
-    int a = first;
-    for (size_t k = 0; k < leftBy.size(); ++k) {
-      auto it = leftBy.find(at(a, t));
-      if (it == leftBy.end()) return false;
-      a = it->second;
-      if (a == first) return k + 1 == leftBy.size();
-    }
-    return false;
-  }
-};
-
-std::vector<std::string> namesOf(const ValidationReport& r) {
-  std::vector<std::string> out;
-  for (const ConflictReport& c : r.conflicts) {
-    std::string s = std::string(conflictKindName(c.kind)) + "[";
-    for (size_t k = 0; k < c.agents.size(); ++k) s += (k ? "," : "") + std::to_string(c.agents[k]);
-    out.push_back(s + "]@" + std::to_string(c.t));
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 // Random walks on a small open grid: agents often meet, follow, swap and rotate.
 DiscretePlan randomPlan(const Grid& grid, int agents, std::mt19937& rng) {
@@ -144,8 +54,8 @@ TEST(ValidateDiscreteOracle, AgreesWithBruteForceOnRandomPlans) {
     const Problem problem = makeGridProblem(grid, agents, rules);
 
     const ValidationReport r = validateDiscretePlan(problem, plan);
-    const std::vector<std::string> expected = Oracle{plan, atTarget}.conflicts();
-    ASSERT_EQ(namesOf(r), expected) << "trial " << trial;
+    const std::vector<std::string> expected = test::DiscreteOracle(plan, atTarget).conflicts();
+    ASSERT_EQ(test::conflictNames(r), expected) << "trial " << trial;
     EXPECT_TRUE(r.errors.empty());
     EXPECT_EQ(r.valid, expected.empty());
     for (const std::string& c : expected) ++seen[c.substr(0, c.find('['))];
@@ -169,10 +79,10 @@ TEST(ValidateDiscreteOracle, OnlyForbiddenKindsAreReported) {
     const Problem problem = makeGridProblem(grid, agents, rules);
 
     std::vector<std::string> expected;
-    for (const std::string& c : Oracle{plan, AtTarget::Stay}.conflicts())
+    for (const std::string& c : test::DiscreteOracle(plan, AtTarget::Stay).conflicts())
       if (rules.forbidden.forbids(*parseConflictKind(c.substr(0, c.find('[')))))
         expected.push_back(c);
-    ASSERT_EQ(namesOf(validateDiscretePlan(problem, plan)), expected)
+    ASSERT_EQ(test::conflictNames(validateDiscretePlan(problem, plan)), expected)
         << "trial " << trial << " forbid " << rules.forbidden.toString();
   }
 }
