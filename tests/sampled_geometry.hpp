@@ -113,32 +113,6 @@ namespace sampled_detail {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The gap of two sets' projections on the unit axis n (negative: their overlap).
-inline double axisGap(const std::vector<V3>& a, const std::vector<V3>& b, V3 n) {
-  double a0 = kInf, a1 = -kInf, b0 = kInf, b1 = -kInf;
-  for (V3 p : a) a0 = std::min(a0, dot(p, n)), a1 = std::max(a1, dot(p, n));
-  for (V3 p : b) b0 = std::min(b0, dot(p, n)), b1 = std::max(b1, dot(p, n));
-  return std::max(b0 - a1, a0 - b1);
-}
-
-inline std::vector<V3> placed(const std::vector<V3>& corners, V3 at) {
-  std::vector<V3> out;
-  for (V3 c : corners) out.push_back(c + at);
-  return out;
-}
-
-// Separating axis theorem over the edge normals of two convex polygons.
-inline double polygonSeparation(const std::vector<V3>& a, const std::vector<V3>& b) {
-  double best = -kInf;
-  for (const auto* poly : {&a, &b})
-    for (size_t i = 0; i < poly->size(); ++i) {
-      const V3 e = (*poly)[(i + 1) % poly->size()] - (*poly)[i];
-      const V3 n = V3{e.y, -e.x, 0} * (1 / norm(e));
-      best = std::max(best, axisGap(a, b, n));
-    }
-  return best;
-}
-
 // Signed distance from c to a convex counter-clockwise polygon (negative inside).
 inline double polygonSignedDistance(const std::vector<V3>& poly, V3 c) {
   double outside = kInf, inside = -kInf;
@@ -185,36 +159,84 @@ inline double boxSignedDistance(const Body& b, V3 at, V3 c) {
   return norm(out) + std::min(std::max({d.x, d.y, d.z}), 0.0);
 }
 
-inline double boxSeparation(const Body& a, V3 pa, const Body& b, V3 pb) {
-  const std::vector<V3> ca = boxCorners(a, pa), cb = boxCorners(b, pb);
-  std::vector<V3> axes = boxAxes(a);
-  for (V3 n : boxAxes(b)) axes.push_back(n);
-  for (V3 u : boxAxes(a))
-    for (V3 w : boxAxes(b)) {
-      const V3 n = cross(u, w);
-      if (norm(n) > 1e-9) axes.push_back(n * (1 / norm(n)));
-    }
-  double best = -kInf;
-  for (V3 n : axes) best = std::max(best, axisGap(ca, cb, n));
-  return best;
-}
-
 }  // namespace sampled_detail
 
-/// The separation of body a at pa and body b at pb (see the top of this file).
-inline double separation(const Body& a, V3 pa, const Body& b, V3 pb) {
-  using namespace sampled_detail;
-  if (a.kind == Body::Round && b.kind == Body::Round) {
-    V3 d = pa - pb;
-    if (a.dimension == 2) d.z = 0;
-    return norm(d) - a.radius - b.radius;
+/// The separation of body a at pa and body b at pb (see the top of this file), for many
+/// placements of one pair: the axes and the bodies' projections on them are found once.
+class PairSeparation {
+ public:
+  PairSeparation(const Body& a, const Body& b) : a_(a), b_(b) {
+    using namespace sampled_detail;
+    if (a.kind == Body::Round && b.kind == Body::Round) return;
+    if (a.kind == Body::Round || b.kind == Body::Round) {
+      const Body& solid = a.kind == Body::Round ? b : a;
+      if (solid.kind == Body::Polygon) corners_ = solid.corners;
+      return;
+    }
+    std::vector<V3> ca, cb, axes;
+    if (a.kind == Body::Polygon) {
+      ca = a.corners, cb = b.corners;
+      for (const auto* poly : {&ca, &cb})
+        for (size_t i = 0; i < poly->size(); ++i) {
+          const V3 e = (*poly)[(i + 1) % poly->size()] - (*poly)[i];
+          axes.push_back(V3{e.y, -e.x, 0} * (1 / norm(e)));
+        }
+    } else {
+      ca = boxCorners(a, {}), cb = boxCorners(b, {});
+      axes = boxAxes(a);
+      for (V3 n : boxAxes(b)) axes.push_back(n);
+      for (V3 u : boxAxes(a))
+        for (V3 w : boxAxes(b)) {
+          const V3 n = cross(u, w);
+          if (norm(n) > 1e-9) axes.push_back(n * (1 / norm(n)));
+        }
+    }
+    for (V3 n : axes) {
+      Axis x{n, kInf, -kInf, kInf, -kInf};
+      for (V3 p : ca) x.a0 = std::min(x.a0, dot(p, n)), x.a1 = std::max(x.a1, dot(p, n));
+      for (V3 p : cb) x.b0 = std::min(x.b0, dot(p, n)), x.b1 = std::max(x.b1, dot(p, n));
+      axes_.push_back(x);
+    }
   }
-  if (a.kind == Body::Round) return separation(b, pb, a, pa);
-  if (a.kind == Body::Polygon && b.kind == Body::Round)
-    return polygonSignedDistance(placed(a.corners, pa), V3{pb.x, pb.y, 0}) - b.radius;
-  if (a.kind == Body::Polygon) return polygonSeparation(placed(a.corners, pa), placed(b.corners, pb));
-  if (b.kind == Body::Round) return boxSignedDistance(a, pa, pb) - b.radius;
-  return boxSeparation(a, pa, b, pb);
+
+  double operator()(V3 pa, V3 pb) const {
+    using namespace sampled_detail;
+    if (a_.kind == Body::Round && b_.kind == Body::Round) {
+      V3 d = pa - pb;
+      if (a_.dimension == 2) d.z = 0;
+      return norm(d) - a_.radius - b_.radius;
+    }
+    if (a_.kind == Body::Round || b_.kind == Body::Round) {
+      const bool aRound = a_.kind == Body::Round;
+      const Body& solid = aRound ? b_ : a_;
+      const double r = aRound ? a_.radius : b_.radius;
+      const V3 centre = (aRound ? pa : pb) - (aRound ? pb : pa);  // relative to the solid
+      if (solid.kind == Body::Polygon)
+        return polygonSignedDistance(corners_, V3{centre.x, centre.y, 0}) - r;
+      return boxSignedDistance(solid, {}, centre) - r;
+    }
+    // Separating axes: the gap of the projections, shifted by the placements.
+    double best = -kInf;
+    for (const Axis& x : axes_) {
+      const double sa = dot(pa, x.n), sb = dot(pb, x.n);
+      best = std::max(best, std::max(x.b0 + sb - (x.a1 + sa), x.a0 + sa - (x.b1 + sb)));
+    }
+    return best;
+  }
+
+ private:
+  struct Axis {
+    V3 n;
+    double a0, a1, b0, b1;  // the bodies' projections at the origin
+  };
+  Body a_, b_;
+  std::vector<V3> corners_;  // the polygon against a round body
+  std::vector<Axis> axes_;
+};
+
+/// One placement of a pair (see PairSeparation).
+inline double separation(const Body& a, V3 pa, const Body& b, V3 pb) {
+  return PairSeparation(a, b)(pa, pb);
 }
 
 }  // namespace mapf::test

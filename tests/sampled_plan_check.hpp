@@ -106,8 +106,9 @@ BodyScan scanBodies(const Body& a, const Track& ta, const Body& b, const Track& 
   double widest = 0;
   for (size_t k = 1; k < times.size(); ++k) widest = std::max(widest, times[k] - times[k - 1]);
   scan.slack = (ta.maxSpeed() + tb.maxSpeed()) * widest / 2;
+  const PairSeparation separation(a, b);
   for (double t : times) {
-    const double s = separation(a, ta.at(t), b, tb.at(t));
+    const double s = separation(ta.at(t), tb.at(t));
     scan.minSeparation = std::min(scan.minSeparation, s);
     check(t, s);
   }
@@ -287,13 +288,13 @@ inline AgentPathCheck checkAgentPath(const Problem& problem, int i, const TimedP
   const bool point = body.kind == Body::Round && body.radius == 0;
   if (!problem.onGrid() || point) return out;
   const GridMap& map = problem.grid->map();
+  const PairSeparation separation(body, rectangleBody(1, 1, 0));
   double least = std::numeric_limits<double>::infinity();
   auto probe = [&](V3 at) {
     const int x0 = int(std::floor(at.x)) - 2, y0 = int(std::floor(at.y)) - 2;
     for (int y = y0; y <= y0 + 5; ++y)
       for (int x = x0; x <= x0 + 5; ++x)
-        if (map.blocked(x, y))
-          least = std::min(least, separation(body, at, rectangleBody(1, 1, 0), V3{double(x), double(y), 0}));
+        if (map.blocked(x, y)) least = std::min(least, separation(at, V3{double(x), double(y), 0}));
   };
   for (size_t k = 0; k < path.size(); ++k) {
     const V3 a = v3(g.position(path[k].v));
@@ -329,12 +330,16 @@ inline PlanCosts sampledCosts(const Problem& problem, const Plan& plan) {
   return c;
 }
 
+/// Whether two agents follow the headway rule: both unshaped points.
+inline bool pointPair(const Body& a, const Body& b) {
+  return a.kind == Body::Round && a.radius == 0 && a.spec.empty() && b.kind == Body::Round &&
+         b.radius == 0 && b.spec.empty();
+}
+
 /// Both bodies' separation sampled, or the headway for two unshaped points.
 inline Verdict pairVerdict(const Body& a, const Track& ta, const Body& b, const Track& tb,
                            double step) {
-  const bool points = a.kind == Body::Round && a.radius == 0 && a.spec.empty() &&
-                      b.kind == Body::Round && b.radius == 0 && b.spec.empty();
-  if (points) return scanPoints(ta, tb, kPointHeadway).verdict(kPointHeadway);
+  if (pointPair(a, b)) return scanPoints(ta, tb, kPointHeadway).verdict(kPointHeadway);
   return scanBodies(a, ta, b, tb, step).verdict;
 }
 
