@@ -237,6 +237,37 @@ inline PointScan scanPoints(const Track& ta, const Track& tb, double headway = k
   return scan;
 }
 
+/// Whether `body` on `path` (vertices of the graph) overlaps a blocked cell of the problem's
+/// grid (cells outside the map count) while resting at a waypoint or moving, sampled every
+/// `spaceStep` along each move: Free off grids and for points (the grid graph keeps those off
+/// blocked cells).
+inline Verdict blockedCellVerdict(const Problem& problem, const TimedPath& path, const Body& body,
+                                  double spaceStep = 0.01) {
+  const Graph& g = problem.g();
+  const bool point = body.kind == Body::Round && body.radius == 0;
+  if (!problem.onGrid() || point) return Verdict::Free;
+  const GridMap& map = problem.grid->map();
+  const PairSeparation separation(body, rectangleBody(1, 1, 0));
+  double least = std::numeric_limits<double>::infinity();
+  auto probe = [&](V3 at) {
+    const int x0 = int(std::floor(at.x)) - 2, y0 = int(std::floor(at.y)) - 2;
+    for (int y = y0; y <= y0 + 5; ++y)
+      for (int x = x0; x <= x0 + 5; ++x)
+        if (map.blocked(x, y)) least = std::min(least, separation(at, V3{double(x), double(y), 0}));
+  };
+  for (size_t k = 0; k < path.size(); ++k) {
+    const V3 a = v3(g.position(path[k].v));
+    probe(a);
+    if (k + 1 == path.size() || path[k + 1].v == path[k].v) continue;
+    const V3 b = v3(g.position(path[k + 1].v));
+    const int n = std::max(1, int(std::ceil(norm(b - a) / spaceStep)));
+    for (int s = 1; s <= n; ++s) probe(a + (b - a) * (double(s) / n));
+  }
+  return least < -kDeep                   ? Verdict::Collide
+         : least > spaceStep / 2 + kDeep ? Verdict::Free
+                                         : Verdict::Unsure;
+}
+
 /// The tests' own path checks of a continuous plan, agent by agent, with the continuous
 /// validator's conventions (continuous_validator.hpp): `usable` is false for a path too broken
 /// to simulate (empty, a non-vertex, times not finite or going back, not starting at t = 0);
@@ -285,28 +316,7 @@ inline AgentPathCheck checkAgentPath(const Problem& problem, int i, const TimedP
     const double expected = *weight / agent.speed, actual = path[k].t - path[k - 1].t;
     out.errors += std::abs(actual - expected) > 1e-6 * std::max(1.0, expected);
   }
-  const bool point = body.kind == Body::Round && body.radius == 0;
-  if (!problem.onGrid() || point) return out;
-  const GridMap& map = problem.grid->map();
-  const PairSeparation separation(body, rectangleBody(1, 1, 0));
-  double least = std::numeric_limits<double>::infinity();
-  auto probe = [&](V3 at) {
-    const int x0 = int(std::floor(at.x)) - 2, y0 = int(std::floor(at.y)) - 2;
-    for (int y = y0; y <= y0 + 5; ++y)
-      for (int x = x0; x <= x0 + 5; ++x)
-        if (map.blocked(x, y)) least = std::min(least, separation(at, V3{double(x), double(y), 0}));
-  };
-  for (size_t k = 0; k < path.size(); ++k) {
-    const V3 a = v3(g.position(path[k].v));
-    probe(a);
-    if (k + 1 == path.size() || path[k + 1].v == path[k].v) continue;
-    const V3 b = v3(g.position(path[k + 1].v));
-    const int n = std::max(1, int(std::ceil(norm(b - a) / spaceStep)));
-    for (int s = 1; s <= n; ++s) probe(a + (b - a) * (double(s) / n));
-  }
-  out.obstacle = least < -kDeep ? Verdict::Collide
-                 : least > spaceStep / 2 + kDeep ? Verdict::Free
-                                                 : Verdict::Unsure;
+  out.obstacle = blockedCellVerdict(problem, path, body, spaceStep);
   return out;
 }
 

@@ -16,58 +16,13 @@
 #include <mapf/geometry/shaped_validation.hpp>
 
 #include "continuous_cases.hpp"
+#include "random_bodies.hpp"
 #include "validator_comparison.hpp"
 
 using namespace mapf;
 using namespace mapf::test;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double hundredths(std::mt19937& rng, double lo, double hi) {
-  return cases_detail::hundredths(rng, lo, hi);
-}
-
-// A random convex polygon: the hull of 3-6 points in [-0.6, 0.6]^2 (coordinates k / 100), not
-// too thin.
-Body randomPolygon(std::mt19937& rng) {
-  for (;;) {
-    std::vector<V3> points;
-    for (int k = cases_detail::integer(rng, 3, 6); k > 0; --k)
-      points.push_back({hundredths(rng, -0.6, 0.6), hundredths(rng, -0.6, 0.6), 0});
-    const std::vector<V3> hull = convexHullOf(points);
-    double area = 0;
-    for (size_t k = 0; k < hull.size(); ++k)
-      area += cross(hull[k], hull[(k + 1) % hull.size()]).z / 2;
-    if (hull.size() >= 3 && area > 0.08) return polygonBody(hull);
-  }
-}
-
-// Rectangles, polygons, discs (shaped, or plain with a radius only) and points in 2D; boxes,
-// spheres and points in 3D.
-Body randomShape(std::mt19937& rng, int dimension) {
-  const int pick = cases_detail::integer(rng, 0, 9);
-  if (pick == 0) return roundBody(0, dimension, false);
-  if (pick == 1) return roundBody(hundredths(rng, 0.15, 0.5), dimension, false);
-  if (pick <= 3) return roundBody(hundredths(rng, 0.15, 0.6), dimension, true);
-  if (dimension == 3)
-    return boxBody(hundredths(rng, 0.2, 1.2), hundredths(rng, 0.2, 1.2), hundredths(rng, 0.2, 1.2),
-                   pick <= 6 ? 0 : hundredths(rng, -kPi, kPi));
-  if (pick <= 6)
-    return rectangleBody(hundredths(rng, 0.2, 1.2), hundredths(rng, 0.2, 1.2),
-                         pick == 4 ? 0 : hundredths(rng, -kPi, kPi));
-  return randomPolygon(rng);
-}
-
-// The bounding radius (Agent::radius of a shaped agent), computed here.
-double boundingRadius(const Body& b) {
-  if (b.kind == Body::Round) return b.radius;
-  if (b.kind == Body::Box) return norm(b.half);
-  double r = 0;
-  for (V3 c : b.corners) r = std::max(r, norm(c));
-  return r;
-}
 
 ContinuousCase makeCase(unsigned seed, const std::string& graph, const std::string& mode, bool stay) {
   return randomContinuousCase(

@@ -24,15 +24,12 @@
 #include "plan_check.hpp"
 #include "random_instances.hpp"
 #include "sampled_plan_check.hpp"
+#include "solver_models.hpp"
 
 using namespace mapf;
 using namespace mapf::test;
 
 namespace {
-
-// Solvers whose plans are timed by the edges' lengths (continuous time), not by unit steps:
-// their optimum is not the discrete one (ccbs: lib/mapf/solvers/ccbs.hpp).
-bool continuousTime(const std::string& solver) { return solver == "ccbs"; }
 
 // What each listed solver's documentation says it accepts (the others must refuse).
 bool accepts(const std::string& solver, const Rules& r) {
@@ -140,13 +137,13 @@ void checkSolver(const SolverInfo& info, const Instance& inst, const BruteForceR
   }
   EXPECT_TRUE(accepts(info.name, rules)) << "solved a kind it should refuse";
   if (r.status == SolveStatus::Infeasible) {
-    EXPECT_FALSE(feasible && !continuousTime(info.name))
+    EXPECT_FALSE(feasible && !continuousTimeSolver(info.name))
         << "infeasible, but the brute force finds cost " << best.cost;
     return;
   }
   ASSERT_EQ(r.status, SolveStatus::Solved) << statusName(r.status);
   ++t.solved;
-  if (continuousTime(info.name)) {
+  if (continuousTimeSolver(info.name)) {
     EXPECT_EQ(continuousPlanFailures(p, r.plan), "");
     double lower = 0;
     for (double d : loneTimes(p)) lower = obj == Objective::Makespan ? std::max(lower, d) : lower + d;
@@ -218,7 +215,7 @@ TEST(PropertySolversDiscrete, EverySolverOnEveryKindOfTinyInstance) {
                 "timed out %d\n",
                 info.name.c_str(), t.solved, t.optimalMatches, t.refused, t.otherErrors, t.timeouts);
     EXPECT_GE(t.solved, 20) << info.name;
-    if (info.optimal && !continuousTime(info.name)) {
+    if (info.optimal && !continuousTimeSolver(info.name)) {
       EXPECT_EQ(t.optimalMatches, t.solved) << info.name;
     }
     EXPECT_LE(t.timeouts, compared / 50) << info.name;
