@@ -8,12 +8,14 @@
 //   headon   agent 0 runs agent 1's path backwards
 //   onto     agent 0 goes on to a vertex agent 1 passes and rests there
 //   delay    agent 0 waits a while at one of its waypoints (the rest shifted in time)
+//   obstacle (grids) agent 0, made a disc of radius 0.55-0.8, goes on to rest beside a blocked
+//            cell (or the map's border), which its disc then overlaps
 //   teleport one waypoint of agent 0 moved to another vertex (times kept)
 //   timing   one move of agent 0 made faster or slower (the rest shifted)
 //   offgraph one waypoint of agent 0 names no vertex
-// For the first five the problem's sources and targets are the corrupted plan's ends, so the
-// plan keeps to the graph and only its collisions change; for the others they are the
-// generated plan's, so the plan has path errors too.
+// For the first six the problem's sources and targets are the corrupted plan's ends, so the
+// plan keeps to the graph and only its collisions (and blocked cells) change; for the others
+// they are the generated plan's, so the plan has path errors too.
 #include <algorithm>
 #include <functional>
 #include <memory>
@@ -32,8 +34,8 @@
 namespace mapf::test {
 
 inline const std::vector<std::string>& corruptionModes() {
-  static const std::vector<std::string> modes = {"none",  "shadow",   "headon", "onto",
-                                                 "delay", "teleport", "timing", "offgraph"};
+  static const std::vector<std::string> modes = {"none",     "shadow",   "headon", "onto",    "delay",
+                                                 "obstacle", "teleport", "timing", "offgraph"};
   return modes;
 }
 
@@ -153,6 +155,23 @@ inline void corrupt(std::mt19937& rng, const std::string& mode, ContinuousCase& 
     const size_t k = integer(rng, 0, int(p0.size()) - 1);
     p0.insert(p0.begin() + k + 1, Waypoint{p0[k].t + later, p0[k].v});
     shiftAfter(p0, k + 1, later);
+  } else if (mode == "obstacle" && c.problem.onGrid()) {
+    const double r = hundredths(rng, 0.55, 0.8);
+    c.bodies[0] = roundBody(r, 2, false);
+    a0.shape.clear();
+    a0.radius = r;
+    const Grid& grid = *c.problem.grid;
+    std::vector<VertexId> beside;  // vertices with a blocked (or outside) 4-neighbour cell
+    for (VertexId v = 0; v < g.numVertices(); ++v) {
+      const Cell cell = grid.cellOf(v);
+      for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+        if (grid.map().blocked(cell.x + dx, cell.y + dy)) {
+          beside.push_back(v);
+          break;
+        }
+    }
+    extendTo(p0, g, beside[integer(rng, 0, int(beside.size()) - 1)], a0.speed);
+    p0.push_back({p0.back().t + 1, p0.back().v});
   } else if (mode == "teleport") {
     const size_t k = integer(rng, 1, std::max(1, int(p0.size()) - 1));
     if (k >= p0.size()) p0.push_back({p0.back().t + 1, p0.back().v});
@@ -225,8 +244,8 @@ inline ContinuousCase randomContinuousCase(
     c.plan.paths.push_back(path);
   }
   corrupt(rng, mode, c);
-  const bool keepsToTheGraph =
-      mode == "none" || mode == "shadow" || mode == "headon" || mode == "onto" || mode == "delay";
+  const bool keepsToTheGraph = mode == "none" || mode == "shadow" || mode == "headon" ||
+                               mode == "onto" || mode == "delay" || mode == "obstacle";
   if (keepsToTheGraph)
     for (int i = 0; i < n; ++i) {
       c.problem.agents[i].start = c.plan.paths[i].front().v;

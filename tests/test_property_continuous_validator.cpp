@@ -44,8 +44,10 @@ void runProperty(unsigned firstSeed, int casesPerKind, bool pointsOnly) {
   unsigned seed = firstSeed;
   for (const std::string& graph : continuousGraphKinds())
     for (const std::string& mode : corruptionModes())
-      for (int k = 0; k < casesPerKind; ++k, ++seed) {
+      // (blocked cells only on grids: four times as many cases there)
+      for (int k = 0; k < (mode == "obstacle" ? 4 : 1) * casesPerKind; ++k, ++seed) {
         if (pointsOnly && graph == "grid") continue;  // point agents on grids: the discrete model
+        if (mode == "obstacle" && graph != "grid") continue;
         const bool stay = k % 3 != 2;
         const ContinuousCase c = makeCase(seed, graph, mode, stay, pointsOnly);
         const std::string failures = compareWithSampling(c, validateTimedPlan(c.problem, c.plan), mode, tally);

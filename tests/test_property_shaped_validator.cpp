@@ -37,7 +37,9 @@ TEST(PropertyShapedValidator, ShapesAgreeWithDenseSamplingAndTheTestsOwnOverlapT
   unsigned seed = 9000;
   for (const std::string& graph : continuousGraphKinds())
     for (const std::string& mode : corruptionModes())
-      for (int k = 0; k < 5; ++k, ++seed) {
+      // (blocked cells only on grids: four times as many cases there)
+      for (int k = 0; k < (mode == "obstacle" ? 20 : 5); ++k, ++seed) {
+        if (mode == "obstacle" && graph != "grid") continue;
         const bool stay = k % 3 != 2;
         const ContinuousCase c = makeCase(seed, graph, mode, stay);
         const std::string failures =

@@ -135,8 +135,11 @@ inline void expectEveryCorruptionExercised(ValidatorTally& tally) {
     } else {
       EXPECT_EQ(tally.errors[mode], 0) << mode;
     }
-    if (mode != "none" && mode != "offgraph" && mode != "timing" && mode != "teleport") {
+    if (mode == "shadow" || mode == "headon" || mode == "onto" || mode == "delay") {
       EXPECT_GT(tally.collide[mode], tally.cases[mode] / 4) << mode;
+    }
+    if (mode == "obstacle") {
+      EXPECT_GE(tally.obstacles[mode], tally.cases[mode] * 3 / 4) << mode;
     }
   }
   EXPECT_GT(tally.free["none"], tally.collide["none"]);
