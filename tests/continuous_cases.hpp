@@ -34,8 +34,8 @@
 namespace mapf::test {
 
 inline const std::vector<std::string>& corruptionModes() {
-  static const std::vector<std::string> modes = {"none",     "shadow",   "headon", "onto",    "delay",
-                                                 "obstacle", "teleport", "timing", "offgraph"};
+  static const std::vector<std::string> modes = {
+      "none", "shadow", "headon", "onto", "delay", "obstacle", "teleport", "timing", "offgraph"};
   return modes;
 }
 
@@ -78,7 +78,8 @@ inline std::shared_ptr<Graph> lattice(int dimension) {
 inline std::shared_ptr<Graph> roadmap(std::mt19937& rng, int dimension) {
   auto g = std::make_shared<Graph>(dimension);
   for (int k = 0; k < 7; ++k)
-    g->addVertex(Point{uniform(rng, 0, 5), uniform(rng, 0, 5), dimension == 3 ? uniform(rng, 0, 5) : 0});
+    g->addVertex(
+        Point{uniform(rng, 0, 5), uniform(rng, 0, 5), dimension == 3 ? uniform(rng, 0, 5) : 0});
   for (int u = 0; u < 7; ++u)
     for (int v = 0; v < 7; ++v)
       if (u != v) g->addEdge(u, v);
@@ -187,7 +188,8 @@ inline void corrupt(std::mt19937& rng, const std::string& mode, ContinuousCase& 
         break;
       }
   } else if (mode == "offgraph") {
-    p0[integer(rng, 0, int(p0.size()) - 1)].v = integer(rng, 0, 1) ? kNoVertex : g.numVertices() + 3;
+    p0[integer(rng, 0, int(p0.size()) - 1)].v =
+        integer(rng, 0, 1) ? kNoVertex : g.numVertices() + 3;
   }
 }
 
@@ -195,7 +197,8 @@ inline void corrupt(std::mt19937& rng, const std::string& mode, ContinuousCase& 
 
 /// Which graphs: "lattice2", "lattice3", "roadmap2", "roadmap3", "grid".
 inline const std::vector<std::string>& continuousGraphKinds() {
-  static const std::vector<std::string> kinds = {"lattice2", "lattice3", "roadmap2", "roadmap3", "grid"};
+  static const std::vector<std::string> kinds = {"lattice2", "lattice3", "roadmap2", "roadmap3",
+                                                 "grid"};
   return kinds;
 }
 

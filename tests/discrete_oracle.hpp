@@ -68,13 +68,13 @@ class DiscreteOracle {
       for (int i = 0; i < n(); ++i)
         for (int j = 0; j < n(); ++j) {
           if (i == j) continue;
-          const bool sameMove = moved(i, t) && moved(j, t) && at(i, t - 1) == at(j, t - 1) &&
-                                at(i, t) == at(j, t);
+          const bool sameMove =
+              moved(i, t) && moved(j, t) && at(i, t - 1) == at(j, t - 1) && at(i, t) == at(j, t);
           if (i < j && sameMove) add("edge", {i, j}, t);
           if (moved(j, t) && present(i, t - 1) && at(j, t) == at(i, t - 1))
             add("following", {j, i}, t);
-          const bool exchange = moved(i, t) && moved(j, t) && at(i, t - 1) == at(j, t) &&
-                                at(j, t - 1) == at(i, t);
+          const bool exchange =
+              moved(i, t) && moved(j, t) && at(i, t - 1) == at(j, t) && at(j, t - 1) == at(i, t);
           if (i < j && exchange) add("swapping", {i, j}, t);
         }
       for (unsigned mask = 0; mask < (1u << n()); ++mask)

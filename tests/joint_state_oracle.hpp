@@ -26,7 +26,7 @@ namespace mapf::test {
 
 struct BruteForceResult {
   enum Status { Solved, Infeasible, TooLarge } status = TooLarge;
-  long long cost = 0;  ///< the optimum, when Solved
+  long long cost = 0;    ///< the optimum, when Solved
   long long states = 0;  ///< joint states stored
 };
 
@@ -48,10 +48,8 @@ inline bool forbiddenStep(const std::vector<int>& u, const std::vector<int>& v,
       if (f.forbids(ConflictKind::Vertex) && v[i] != -1 && v[i] == v[j]) return true;
       if (f.forbids(ConflictKind::Edge) && moved(i) && moved(j) && u[i] == u[j] && v[i] == v[j])
         return true;
-      if (f.forbids(ConflictKind::Following) && moved(i) && u[j] != -1 && v[i] == u[j])
-        return true;
-      if (f.forbids(ConflictKind::Swapping) && moved(i) && moved(j) && u[i] == v[j] &&
-          v[i] == u[j])
+      if (f.forbids(ConflictKind::Following) && moved(i) && u[j] != -1 && v[i] == u[j]) return true;
+      if (f.forbids(ConflictKind::Swapping) && moved(i) && moved(j) && u[i] == v[j] && v[i] == u[j])
         return true;
     }
   if (f.forbids(ConflictKind::Cycle)) {

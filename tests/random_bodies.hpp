@@ -21,7 +21,8 @@ inline Body randomPolygon(std::mt19937& rng, double size) {
   for (;;) {
     std::vector<V3> points;
     for (int k = cases_detail::integer(rng, 3, 6); k > 0; --k)
-      points.push_back({hundredths(rng, -size / 2, size / 2), hundredths(rng, -size / 2, size / 2), 0});
+      points.push_back(
+          {hundredths(rng, -size / 2, size / 2), hundredths(rng, -size / 2, size / 2), 0});
     const std::vector<V3> hull = convexHullOf(points);
     double area = 0;
     for (size_t k = 0; k < hull.size(); ++k)
@@ -40,8 +41,8 @@ inline Body randomShape(std::mt19937& rng, int dimension, double size = 1.2) {
   if (pick <= 3) return roundBody(hundredths(rng, 0.15, size / 2), dimension, true);
   const double side = size / 6;
   if (dimension == 3)
-    return boxBody(hundredths(rng, side, size), hundredths(rng, side, size), hundredths(rng, side, size),
-                   pick <= 6 ? 0 : hundredths(rng, -pi, pi));
+    return boxBody(hundredths(rng, side, size), hundredths(rng, side, size),
+                   hundredths(rng, side, size), pick <= 6 ? 0 : hundredths(rng, -pi, pi));
   if (pick <= 6)
     return rectangleBody(hundredths(rng, side, size), hundredths(rng, side, size),
                          pick == 4 ? 0 : hundredths(rng, -pi, pi));

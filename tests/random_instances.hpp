@@ -53,7 +53,8 @@ inline Problem randomRoadmapProblem(std::mt19937& rng, int vertices, int extraEd
     if (backward || !forward) g->addEdge(v, u);
   };
   for (VertexId v = 1; v < vertices; ++v) connect(v, VertexId(rng() % v));
-  for (int k = 0; k < extraEdges; ++k) connect(VertexId(rng() % vertices), VertexId(rng() % vertices));
+  for (int k = 0; k < extraEdges; ++k)
+    connect(VertexId(rng() % vertices), VertexId(rng() % vertices));
   std::vector<VertexId> starts(vertices), goals(vertices);
   for (int v = 0; v < vertices; ++v) starts[v] = goals[v] = v;
   std::shuffle(starts.begin(), starts.end(), rng);

@@ -38,11 +38,11 @@ inline V3 v3(const Point& p) { return {p.x, p.y, p.z}; }
 struct Body {
   enum Kind { Round, Polygon, Box } kind = Round;
   int dimension = 2;
-  double radius = 0;           // Round: a disc (2D) or sphere (3D); 0: a point
-  std::vector<V3> corners;     // Polygon: counter-clockwise, relative to the reference point
-  V3 half;                     // Box: half extents along its own axes
-  double yaw = 0;              // Box: turn about z
-  std::string spec;            // the Agent::shape text ("" for an unshaped disc or point)
+  double radius = 0;        // Round: a disc (2D) or sphere (3D); 0: a point
+  std::vector<V3> corners;  // Polygon: counter-clockwise, relative to the reference point
+  V3 half;                  // Box: half extents along its own axes
+  double yaw = 0;           // Box: turn about z
+  std::string spec;         // the Agent::shape text ("" for an unshaped disc or point)
 };
 
 /// Numbers of the shape texts: k / 100, printed exactly as the shape parser reads them back.
@@ -61,10 +61,11 @@ inline Body rectangleBody(double w, double h, double yaw) {
   Body b;
   b.kind = Body::Polygon;
   const double c = std::cos(yaw), s = std::sin(yaw);
-  for (const auto& [x, y] : {std::pair{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2},
-                             {-w / 2, h / 2}})
+  for (const auto& [x, y] :
+       {std::pair{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2}, {-w / 2, h / 2}})
     b.corners.push_back({c * x - s * y, s * x + c * y, 0});
-  b.spec = "box:" + shapeNumber(w) + "x" + shapeNumber(h) + (yaw != 0 ? "@" + shapeNumber(yaw) : "");
+  b.spec =
+      "box:" + shapeNumber(w) + "x" + shapeNumber(h) + (yaw != 0 ? "@" + shapeNumber(yaw) : "");
   return b;
 }
 
@@ -94,7 +95,9 @@ inline Body boxBody(double w, double h, double d, double yaw) {
 /// The strictly convex hull of points in the plane, counter-clockwise (monotone chain).
 inline std::vector<V3> convexHullOf(std::vector<V3> p) {
   std::sort(p.begin(), p.end(), [](V3 a, V3 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  auto turn = [](V3 o, V3 a, V3 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+  auto turn = [](V3 o, V3 a, V3 b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
   std::vector<V3> h(2 * p.size());
   size_t k = 0;
   for (size_t i = 0; i < p.size(); ++i) {

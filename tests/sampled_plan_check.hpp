@@ -61,7 +61,8 @@ struct Track {
     for (size_t k = 1; k < t.size(); ++k) {
       const double d = norm(p[k] - p[k - 1]);
       if (d == 0) continue;
-      v = std::max(v, t[k] > t[k - 1] ? d / (t[k] - t[k - 1]) : std::numeric_limits<double>::infinity());
+      v = std::max(
+          v, t[k] > t[k - 1] ? d / (t[k] - t[k - 1]) : std::numeric_limits<double>::infinity());
     }
     return v;
   }
@@ -112,7 +113,7 @@ BodyScan scanBodies(const Body& a, const Track& ta, const Body& b, const Track& 
     scan.minSeparation = std::min(scan.minSeparation, s);
     check(t, s);
   }
-  scan.verdict = scan.minSeparation < -kDeep                  ? Verdict::Collide
+  scan.verdict = scan.minSeparation < -kDeep               ? Verdict::Collide
                  : scan.minSeparation > scan.slack + kDeep ? Verdict::Free
                                                            : Verdict::Unsure;
   return scan;
@@ -143,7 +144,8 @@ struct Piece {
 
 inline std::vector<Piece> piecesOf(const Track& tr) {
   std::vector<Piece> out;
-  for (size_t k = 0; k + 1 < tr.t.size(); ++k) out.push_back({tr.p[k], tr.p[k + 1], tr.t[k], tr.t[k + 1]});
+  for (size_t k = 0; k + 1 < tr.t.size(); ++k)
+    out.push_back({tr.p[k], tr.p[k + 1], tr.t[k], tr.t[k + 1]});
   const double rest = tr.stay ? std::numeric_limits<double>::infinity() : tr.end();
   out.push_back({tr.p.back(), tr.p.back(), tr.end(), rest});
   return out;
@@ -161,8 +163,10 @@ inline std::pair<double, double> closestParameters(V3 p0, V3 p1, V3 q0, V3 q1) {
   auto project = [](V3 x, V3 a, V3 dir) {
     return dot(dir, dir) > 0 ? std::clamp(dot(x - a, dir) / dot(dir, dir), 0.0, 1.0) : 0.0;
   };
-  std::vector<std::pair<double, double>> candidates = {
-      {0, project(p0, q0, e)}, {1, project(p1, q0, e)}, {project(q0, p0, d), 0}, {project(q1, p0, d), 1}};
+  std::vector<std::pair<double, double>> candidates = {{0, project(p0, q0, e)},
+                                                       {1, project(p1, q0, e)},
+                                                       {project(q0, p0, d), 0},
+                                                       {project(q1, p0, d), 1}};
   const double dd = dot(d, d), ee = dot(e, e), de = dot(d, e);
   const double det = dd * ee - de * de;
   if (det > 1e-12 * dd * ee) {
@@ -263,7 +267,7 @@ inline Verdict blockedCellVerdict(const Problem& problem, const TimedPath& path,
     const int n = std::max(1, int(std::ceil(norm(b - a) / spaceStep)));
     for (int s = 1; s <= n; ++s) probe(a + (b - a) * (double(s) / n));
   }
-  return least < -kDeep                   ? Verdict::Collide
+  return least < -kDeep                  ? Verdict::Collide
          : least > spaceStep / 2 + kDeep ? Verdict::Free
                                          : Verdict::Unsure;
 }

@@ -29,8 +29,8 @@ Body randomDisc(std::mt19937& rng, int dimension, bool points) {
   return roundBody(cases_detail::hundredths(rng, 0.1, 0.6), dimension, false);
 }
 
-ContinuousCase makeCase(unsigned seed, const std::string& graph, const std::string& mode,
-                        bool stay, bool pointsOnly) {
+ContinuousCase makeCase(unsigned seed, const std::string& graph, const std::string& mode, bool stay,
+                        bool pointsOnly) {
   return randomContinuousCase(
       seed, graph, mode, stay,
       [&](std::mt19937& rng, int dim, int) {
@@ -50,7 +50,8 @@ void runProperty(unsigned firstSeed, int casesPerKind, bool pointsOnly) {
         if (mode == "obstacle" && graph != "grid") continue;
         const bool stay = k % 3 != 2;
         const ContinuousCase c = makeCase(seed, graph, mode, stay, pointsOnly);
-        const std::string failures = compareWithSampling(c, validateTimedPlan(c.problem, c.plan), mode, tally);
+        const std::string failures =
+            compareWithSampling(c, validateTimedPlan(c.problem, c.plan), mode, tally);
         ASSERT_EQ(failures, "") << "seed " << seed << " (" << graph << ", " << mode << ", "
                                 << (stay ? "stay" : "disappear") << ")";
       }
@@ -82,7 +83,8 @@ TEST(PropertyContinuousValidator, TheComparisonCatchesATolerantValidator) {
   for (unsigned seed = 1000; seed < 1200; ++seed) {
     const std::string& graph = continuousGraphKinds()[seed % 4];
     const ContinuousCase c = makeCase(seed, graph, "shadow", true, seed % 2 == 0);
-    caught += compareWithSampling(c, validateTimedPlan(c.problem, c.plan, lax), "shadow", tally) != "";
+    caught +=
+        compareWithSampling(c, validateTimedPlan(c.problem, c.plan, lax), "shadow", tally) != "";
     ++compared;
   }
   std::printf("%d of %d cases caught\n", caught, compared);

@@ -37,10 +37,12 @@ namespace {
 //   obstacle  agent 0 waits two steps in a blocked cell (no vertex, as the plan reader has it)
 // For the first seven the problem's sources and targets are the corrupted paths' ends, for the
 // others the generated ones.
-const std::vector<std::string> kModes = {"none",  "dense",    "onto",     "headon",  "shadow",
+const std::vector<std::string> kModes = {"none",   "dense", "onto",     "headon",   "shadow",
                                          "rotate", "delay", "teleport", "offgraph", "obstacle"};
 
-int integer(std::mt19937& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+int integer(std::mt19937& rng, int lo, int hi) {
+  return std::uniform_int_distribution<int>(lo, hi)(rng);
+}
 
 DiscretePath randomWalk(std::mt19937& rng, const Graph& g) {
   DiscretePath p{integer(rng, 0, g.numVertices() - 1)};
@@ -52,7 +54,8 @@ DiscretePath randomWalk(std::mt19937& rng, const Graph& g) {
   return p;
 }
 
-std::shared_ptr<const Graph> randomGraph(std::mt19937& rng, const std::string& kind, Problem& holder) {
+std::shared_ptr<const Graph> randomGraph(std::mt19937& rng, const std::string& kind,
+                                         Problem& holder) {
   if (kind == "roadmap") {
     holder = randomRoadmapProblem(rng, 6, 4, 0, Rules{}, 2, 4, 0.3);
     return holder.graph;
@@ -163,8 +166,10 @@ Case makeCase(unsigned seed, const std::string& graphKind, const std::string& mo
     p0[t] = (p0[t] + integer(rng, 1, g.numVertices() - 1)) % g.numVertices();
   } else if (mode == "offgraph") {
     const int pick = integer(rng, 0, 4);
-    if (pick == 0) p0.clear();
-    else p0[integer(rng, 0, int(p0.size()) - 1)] = pick % 2 ? kNoVertex : g.numVertices() + pick;
+    if (pick == 0)
+      p0.clear();
+    else
+      p0[integer(rng, 0, int(p0.size()) - 1)] = pick % 2 ? kNoVertex : g.numVertices() + pick;
   } else if (mode == "obstacle") {
     const int t = integer(rng, 0, int(p0.size()) - 1);
     p0[t] = kNoVertex;
@@ -180,8 +185,10 @@ Case makeCase(unsigned seed, const std::string& graphKind, const std::string& mo
 std::map<int, int> errorsPerAgent(const ValidationReport& r, std::string& other) {
   std::map<int, int> out;
   for (const std::string& e : r.errors)
-    if (e.rfind("agent ", 0) == 0) ++out[std::stoi(e.substr(6))];
-    else other += e + "; ";
+    if (e.rfind("agent ", 0) == 0)
+      ++out[std::stoi(e.substr(6))];
+    else
+      other += e + "; ";
   return out;
 }
 
@@ -190,7 +197,8 @@ struct Tally {
   std::map<std::string, int> kinds;  // conflicts per kind over all cases
 };
 
-std::string compare(const Case& c, const ValidationReport& r, const std::string& mode, Tally& tally) {
+std::string compare(const Case& c, const ValidationReport& r, const std::string& mode,
+                    Tally& tally) {
   std::ostringstream fail;
   const Problem& p = c.problem;
   const DiscreteOracle oracle(c.plan, p.rules.atTarget, p.g());
@@ -218,8 +226,8 @@ std::string compare(const Case& c, const ValidationReport& r, const std::string&
   if (r.valid != (expected.empty() && errorCount == 0)) fail << "valid flag; ";
   const PlanCosts costs = oracle.costs(p);
   if (costs.soc != r.soc || costs.makespan != r.makespan || costs.fuel != r.fuel)
-    fail << "costs " << r.soc << "/" << r.makespan << "/" << r.fuel << ", brute force "
-         << costs.soc << "/" << costs.makespan << "/" << costs.fuel << "; ";
+    fail << "costs " << r.soc << "/" << r.makespan << "/" << r.fuel << ", brute force " << costs.soc
+         << "/" << costs.makespan << "/" << costs.fuel << "; ";
   ++tally.cases[mode];
   tally.invalid[mode] += !r.valid;
   tally.conflicts[mode] += !expected.empty();

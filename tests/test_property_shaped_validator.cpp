@@ -24,10 +24,11 @@ using namespace mapf::test;
 
 namespace {
 
-ContinuousCase makeCase(unsigned seed, const std::string& graph, const std::string& mode, bool stay) {
+ContinuousCase makeCase(unsigned seed, const std::string& graph, const std::string& mode,
+                        bool stay) {
   return randomContinuousCase(
-      seed, graph, mode, stay, [](std::mt19937& rng, int dim, int) { return randomShape(rng, dim); },
-      boundingRadius);
+      seed, graph, mode, stay,
+      [](std::mt19937& rng, int dim, int) { return randomShape(rng, dim); }, boundingRadius);
 }
 
 }  // namespace
@@ -59,7 +60,8 @@ TEST(PropertyShapedValidator, TheTestsBodiesAreTheShapesOfTheirTexts) {
   for (int k = 0; k < 200; ++k) {
     const Body b = randomShape(rng, k % 2 ? 3 : 2);
     if (b.spec.empty()) continue;
-    EXPECT_NEAR(geometry::parseShapeSpec(b.spec).boundingRadius(), boundingRadius(b), 1e-12) << b.spec;
+    EXPECT_NEAR(geometry::parseShapeSpec(b.spec).boundingRadius(), boundingRadius(b), 1e-12)
+        << b.spec;
   }
 }
 
@@ -72,7 +74,8 @@ TEST(PropertyShapedValidator, TheComparisonCatchesATolerantValidator) {
   int caught = 0, compared = 0;
   for (unsigned seed = 9000; seed < 9060; ++seed, ++compared) {
     const ContinuousCase c = makeCase(seed, continuousGraphKinds()[seed % 5], "shadow", true);
-    caught += compareWithSampling(c, geometry::validateShapedPlan(c.problem, c.plan, lax), "shadow", tally) != "";
+    caught += compareWithSampling(c, geometry::validateShapedPlan(c.problem, c.plan, lax), "shadow",
+                                  tally) != "";
   }
   std::printf("%d of %d cases caught\n", caught, compared);
   EXPECT_GT(caught, compared / 20);

@@ -47,10 +47,10 @@ bool restsAt(const Problem& p, const Body& b, VertexId v) {
 }
 
 // Graphs: "roadmap2", "roadmap3" (12 random points in [0, 6]^d, a spanning tree and 20 more
-// edges, so that agents find ways around each other), "grid4" .. "grid32" (7 x 7, 4 blocked cells). Three agents with bodies from
-// `makeBody`, each with a random source and target where its body rests clear of the blocked
-// cells and of the bodies of the agents before it at theirs; speeds random on all but
-// 4-neighbour grids (where the discrete solvers plan large agents at speed 1).
+// edges, so that agents find ways around each other), "grid4" .. "grid32" (7 x 7, 4 blocked cells).
+// Three agents with bodies from `makeBody`, each with a random source and target where its body
+// rests clear of the blocked cells and of the bodies of the agents before it at theirs; speeds
+// random on all but 4-neighbour grids (where the discrete solvers plan large agents at speed 1).
 Instance randomInstance(unsigned seed, const std::string& graph, Objective objective,
                         const std::function<Body(std::mt19937&, int)>& makeBody) {
   std::mt19937 rng(seed);
@@ -75,9 +75,8 @@ Instance randomInstance(unsigned seed, const std::string& graph, Objective objec
         const VertexId v = cases_detail::integer(rng, 0, n - 1);
         bool clear = restsAt(p, b, v);
         for (int j = 0; j < i && clear; ++j)
-          clear = v != p.agents[j].*end &&
-                  separation(b, v3(p.g().position(v)), out.bodies[j],
-                             v3(p.g().position(p.agents[j].*end))) > 0.01;
+          clear = v != p.agents[j].*end && separation(b, v3(p.g().position(v)), out.bodies[j],
+                                                      v3(p.g().position(p.agents[j].*end))) > 0.01;
         a.*end = v;
         if (clear) break;
       }
@@ -223,7 +222,8 @@ void runProperty(unsigned firstSeed, const std::vector<std::string>& graphs, int
     for (Objective obj : {Objective::SumOfCosts, Objective::Makespan})
       for (int k = 0; k < rounds; ++k) {
         const Instance inst = randomInstance(++seed, graph, obj, makeBody);
-        SCOPED_TRACE("seed " + std::to_string(seed) + " (graph " + graph + ", " + objectiveName(obj) + ")");
+        SCOPED_TRACE("seed " + std::to_string(seed) + " (graph " + graph + ", " +
+                     objectiveName(obj) + ")");
         const LoneBound bound = loneBound(inst);
         apart += bound.apart;
         ++instances;
@@ -237,8 +237,9 @@ void runProperty(unsigned firstSeed, const std::vector<std::string>& graphs, int
   EXPECT_LE(apart, instances * 9 / 10);
   for (const SolverInfo& info : listed) {
     const SolverTally& t = tally[info.name];
-    std::printf("%-12s solved %3d (%3d at the lone bound), infeasible %d, refused %3d, timed out %d\n",
-                info.name.c_str(), t.solved, t.atLoneBound, t.infeasible, t.refused, t.timeouts);
+    std::printf(
+        "%-12s solved %3d (%3d at the lone bound), infeasible %d, refused %3d, timed out %d\n",
+        info.name.c_str(), t.solved, t.atLoneBound, t.infeasible, t.refused, t.timeouts);
     EXPECT_LE(t.timeouts, instances / 20) << info.name;
   }
   for (const std::string& name : mustSolve) EXPECT_GE(tally[name].solved, instances / 2) << name;
@@ -247,7 +248,8 @@ void runProperty(unsigned firstSeed, const std::vector<std::string>& graphs, int
 }  // namespace
 
 TEST(PropertySolversContinuous, DiscsAndPointsOnRoadmapsAndGrids) {
-  runProperty(800000, {"roadmap2", "roadmap3", "grid8", "grid16", "grid32"}, 8, randomDisc, {"ccbs"});
+  runProperty(800000, {"roadmap2", "roadmap3", "grid8", "grid16", "grid32"}, 8, randomDisc,
+              {"ccbs"});
 }
 
 TEST(PropertySolversContinuous, ShapesOnRoadmapsAndGrids) {

@@ -34,7 +34,8 @@ namespace {
 // What each listed solver's documentation says it accepts (the others must refuse).
 bool accepts(const std::string& solver, const Rules& r) {
   const bool soc = r.objective == Objective::SumOfCosts, stay = r.atTarget == AtTarget::Stay;
-  if (solver == "cbs" || solver == "icbs" || solver == "cbsh") return r.objective != Objective::SumOfFuel;
+  if (solver == "cbs" || solver == "icbs" || solver == "cbsh")
+    return r.objective != Objective::SumOfFuel;
   if (solver == "icts")
     return soc && stay && !r.forbidden.forbids(ConflictKind::Following) &&
            !r.forbidden.forbids(ConflictKind::Cycle);
@@ -98,7 +99,8 @@ std::string continuousPlanFailures(const Problem& p, const Plan& plan) {
   std::vector<Body> bodies;
   for (const Agent& a : p.agents) bodies.push_back(roundBody(a.radius, p.g().dimension(), false));
   for (int i = 0; i < p.numAgents(); ++i)
-    if (checkAgentPath(p, i, plan.paths[i], bodies[i]).faulty()) fail << "agent " << i << ": path; ";
+    if (checkAgentPath(p, i, plan.paths[i], bodies[i]).faulty())
+      fail << "agent " << i << ": path; ";
   for (int i = 0; i < p.numAgents(); ++i)
     for (int j = i + 1; j < p.numAgents(); ++j)
       if (pairVerdict(bodies[i], trackOf(p.g(), plan.paths[i], true), bodies[j],
@@ -146,7 +148,8 @@ void checkSolver(const SolverInfo& info, const Instance& inst, const BruteForceR
   if (continuousTimeSolver(info.name)) {
     EXPECT_EQ(continuousPlanFailures(p, r.plan), "");
     double lower = 0;
-    for (double d : loneTimes(p)) lower = obj == Objective::Makespan ? std::max(lower, d) : lower + d;
+    for (double d : loneTimes(p))
+      lower = obj == Objective::Makespan ? std::max(lower, d) : lower + d;
     EXPECT_GE(r.costs.value(obj), lower - 1e-9);
     // On unit 4-neighbour grids every discrete plan without vertex, edge or swapping
     // conflicts keeps the points' headway: the continuous optimum is at most the discrete one.
@@ -189,9 +192,8 @@ TEST(PropertySolversDiscrete, EverySolverOnEveryKindOfTinyInstance) {
             rules.objective = obj;
             const Instance inst = randomInstance(++seed, graph, rules);
             SCOPED_TRACE("seed " + std::to_string(seed) + " (graph " + graph + ", forbid " +
-                         forbid.toString() + ", " + atTargetName(at) + ", " +
-                         objectiveName(obj) + ", " + std::to_string(inst.problem.numAgents()) +
-                         " agents)");
+                         forbid.toString() + ", " + atTargetName(at) + ", " + objectiveName(obj) +
+                         ", " + std::to_string(inst.problem.numAgents()) + " agents)");
             const BruteForceResult best = bruteForceOptimum(inst.problem, 200000);
             if (best.status == BruteForceResult::TooLarge) {
               ++tooLarge;
@@ -205,15 +207,16 @@ TEST(PropertySolversDiscrete, EverySolverOnEveryKindOfTinyInstance) {
             }
           }
         }
-  std::printf("%d instances compared (%d infeasible), %d too large for the brute force\n",
-              compared, infeasible, tooLarge);
+  std::printf("%d instances compared (%d infeasible), %d too large for the brute force\n", compared,
+              infeasible, tooLarge);
   EXPECT_GE(compared, 350);
   EXPECT_GE(infeasible, 5);
   for (const SolverInfo& info : listed) {
     const SolverTally& t = tally[info.name];
-    std::printf("%-12s solved %3d (%3d at the brute-force optimum), refused %3d, gave up %3d, "
-                "timed out %d\n",
-                info.name.c_str(), t.solved, t.optimalMatches, t.refused, t.otherErrors, t.timeouts);
+    std::printf(
+        "%-12s solved %3d (%3d at the brute-force optimum), refused %3d, gave up %3d, "
+        "timed out %d\n",
+        info.name.c_str(), t.solved, t.optimalMatches, t.refused, t.otherErrors, t.timeouts);
     EXPECT_GE(t.solved, 20) << info.name;
     if (info.optimal && !continuousTimeSolver(info.name)) {
       EXPECT_EQ(t.optimalMatches, t.solved) << info.name;

@@ -37,8 +37,8 @@ struct ValidatorTally {
 
 // Compares a validator's report `r` on a case with the brute-force check; returns the failures
 // ("" when they agree). Pairs and agents the sampling cannot decide are left out.
-inline std::string compareWithSampling(const ContinuousCase& c, const ValidationReport& r, const std::string& mode,
-                    ValidatorTally& tally) {
+inline std::string compareWithSampling(const ContinuousCase& c, const ValidationReport& r,
+                                       const std::string& mode, ValidatorTally& tally) {
   std::ostringstream fail;
   const Problem& p = c.problem;
   const int n = p.numAgents();
@@ -74,7 +74,8 @@ inline std::string compareWithSampling(const ContinuousCase& c, const Validation
       for (const CollisionReport& h : r.collisions)
         if (h.agents == std::vector<int>{i, j}) reported.push_back(&h);
       if (!own[i].usable || !own[j].usable) {
-        if (!reported.empty()) fail << "agents " << i << "," << j << ": a collision of an unusable path; ";
+        if (!reported.empty())
+          fail << "agents " << i << "," << j << ": a collision of an unusable path; ";
         continue;
       }
       for (size_t k = 1; k < reported.size(); ++k)
@@ -96,10 +97,13 @@ inline std::string compareWithSampling(const ContinuousCase& c, const Validation
       const bool points = pointPair(c.bodies[i], c.bodies[j]);
       const Verdict v =
           points ? scanPoints(tracks[i], tracks[j]).verdict(kPointHeadway)
-                 : scanBodies(c.bodies[i], tracks[i], c.bodies[j], tracks[j], kStep, checkIntervals).verdict;
+                 : scanBodies(c.bodies[i], tracks[i], c.bodies[j], tracks[j], kStep, checkIntervals)
+                       .verdict;
       if (!intervals.str().empty())
         fail << "agents " << i << "," << j << ": " << intervals.str().substr(0, 200);
-      (v == Verdict::Collide ? tally.collide : v == Verdict::Free ? tally.free : tally.unsure)[mode]++;
+      (v == Verdict::Collide ? tally.collide
+       : v == Verdict::Free  ? tally.free
+                             : tally.unsure)[mode]++;
       if (v == Verdict::Unsure) {
         unsure = true;
         continue;
@@ -115,8 +119,8 @@ inline std::string compareWithSampling(const ContinuousCase& c, const Validation
   const PlanCosts costs = sampledCosts(p, c.plan);
   if (std::abs(costs.soc - r.soc) > 1e-9 || std::abs(costs.makespan - r.makespan) > 1e-9 ||
       std::abs(costs.fuel - r.fuel) > 1e-9)
-    fail << "costs " << r.soc << "/" << r.makespan << "/" << r.fuel << ", sampled "
-         << costs.soc << "/" << costs.makespan << "/" << costs.fuel << "; ";
+    fail << "costs " << r.soc << "/" << r.makespan << "/" << r.fuel << ", sampled " << costs.soc
+         << "/" << costs.makespan << "/" << costs.fuel << "; ";
   ++tally.cases[mode];
   tally.invalid[mode] += !r.valid;
   return fail.str();
@@ -125,10 +129,11 @@ inline std::string compareWithSampling(const ContinuousCase& c, const Validation
 /// Prints the tally and expects every corruption to have exercised what it is for.
 inline void expectEveryCorruptionExercised(ValidatorTally& tally) {
   for (const std::string& mode : corruptionModes()) {
-    std::printf("%-8s %3d cases, %3d invalid; pairs: %3d collide, %3d free, %3d unsure; agents: "
-                "%3d with path errors, %3d on blocked cells\n",
-                mode.c_str(), tally.cases[mode], tally.invalid[mode], tally.collide[mode],
-                tally.free[mode], tally.unsure[mode], tally.errors[mode], tally.obstacles[mode]);
+    std::printf(
+        "%-8s %3d cases, %3d invalid; pairs: %3d collide, %3d free, %3d unsure; agents: "
+        "%3d with path errors, %3d on blocked cells\n",
+        mode.c_str(), tally.cases[mode], tally.invalid[mode], tally.collide[mode], tally.free[mode],
+        tally.unsure[mode], tally.errors[mode], tally.obstacles[mode]);
     EXPECT_LE(tally.unsure[mode], (tally.collide[mode] + tally.free[mode]) / 5) << mode;
     if (mode == "teleport" || mode == "timing" || mode == "offgraph") {
       EXPECT_GE(tally.errors[mode], tally.cases[mode] * 3 / 4) << mode;
