@@ -92,26 +92,6 @@ inline Body boxBody(double w, double h, double d, double yaw) {
   return b;
 }
 
-/// The strictly convex hull of points in the plane, counter-clockwise (monotone chain).
-inline std::vector<V3> convexHullOf(std::vector<V3> p) {
-  std::sort(p.begin(), p.end(), [](V3 a, V3 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  auto turn = [](V3 o, V3 a, V3 b) {
-    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-  };
-  std::vector<V3> h(2 * p.size());
-  size_t k = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && turn(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && turn(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k > 1 ? k - 1 : k);
-  return h;
-}
-
 namespace sampled_detail {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -25,6 +25,7 @@
 #include <mapf/geometry/register.hpp>
 
 #include "large_agent_oracle.hpp"
+#include "plan_check.hpp"
 #include "random_bodies.hpp"
 #include "random_instances.hpp"
 #include "sampled_plan_check.hpp"
@@ -197,6 +198,12 @@ void checkSolver(const SolverInfo& info, const Instance& inst, const LoneBound& 
   }
   ASSERT_EQ(r.status, SolveStatus::Solved) << statusName(r.status);
   ++t.solved;
+  if (!continuousTimeSolver(info.name) && !anyLargeAgent(p)) {
+    // all points at speed 1 (it happens): the discrete model, one step per edge
+    const PlanCheck check = checkPlan(p, r.plan);
+    EXPECT_TRUE(check.valid()) << check.problems;
+    return;
+  }
   EXPECT_EQ(planFailures(inst, r.plan), "");
   const Objective obj = p.rules.objective;
   const PlanCosts costs = sampledCosts(p, r.plan);
