@@ -69,8 +69,9 @@ inline bool forbiddenStep(const std::vector<int>& u, const std::vector<int>& v,
 
 }  // namespace joint_detail
 
-/// The optimum of `problem` (point agents, at most 8, graphs of at most 255 vertices) under its
-/// rules, or Infeasible, or TooLarge when more than `maxStates` joint states would be stored.
+/// The optimum of `problem` (point agents) under its rules, or Infeasible, or TooLarge when
+/// more than `maxStates` joint states would be stored, more than 6 agents or 256 vertices (a
+/// joint state is packed in 64 bits).
 inline BruteForceResult bruteForceOptimum(const Problem& problem, long long maxStates) {
   using namespace joint_detail;
   const int n = problem.numAgents();
@@ -78,6 +79,7 @@ inline BruteForceResult bruteForceOptimum(const Problem& problem, long long maxS
   const Rules& rules = problem.rules;
   const bool stay = rules.atTarget == AtTarget::Stay;
   BruteForceResult out;
+  if (n > 6 || g.numVertices() > 256) return out;
   // A state: per agent (vertex, status), packed 8 + 2 bits.
   using Key = std::uint64_t;
   auto pack = [&](const std::vector<int>& pos, const std::vector<int>& st) {

@@ -184,6 +184,13 @@ inline std::pair<double, double> closestParameters(V3 p0, V3 p1, V3 q0, V3 q1) {
   return best;
 }
 
+// Whether x lies on the segment [p0, p1] (within 1e-12).
+inline bool onSegment(V3 x, V3 p0, V3 p1) {
+  const auto [u, w] = closestParameters(x, x, p0, p1);
+  (void)u;
+  return norm(x - (p0 + (p1 - p0) * w)) < 1e-12;
+}
+
 }  // namespace sampled_detail
 
 /// The smallest time gap of two point agents at a point both pass (infinite when they share
@@ -214,20 +221,14 @@ inline PointScan scanPoints(const Track& ta, const Track& tb, double headway = k
         scan.nearMiss = true;
         continue;
       }
-      // Shared points: x alone, or a stretch of one line (moves or waits along it). On a
-      // stretch the gap of two moves is affine along it and the others' convex: the least
-      // is at an end or where the two times cross.
+      // Shared points: x alone, or, for two moves along one line, the stretch between the
+      // ends that lie on both. The time difference of two moves is affine along the stretch:
+      // its least size is at an end, or 0 where it changes sign.
       std::vector<V3> shared{x};
       const V3 da = a.p1 - a.p0, db = b.p1 - b.p0;
-      if (!a.waits() && !b.waits() && norm(cross(da, db)) < 1e-12 * norm(da) * norm(db)) {
-        for (V3 end : {a.p0, a.p1, b.p0, b.p1}) {
-          const auto [u2, w2] = closestParameters(end, end, b.p0, b.p1);
-          const auto [u3, w3] = closestParameters(end, end, a.p0, a.p1);
-          (void)u2, (void)u3;
-          if (norm(end - (b.p0 + db * w2)) < 1e-12 && norm(end - (a.p0 + da * w3)) < 1e-12)
-            shared.push_back(end);
-        }
-      }
+      if (!a.waits() && !b.waits() && norm(cross(da, db)) < 1e-12 * norm(da) * norm(db))
+        for (V3 end : {a.p0, a.p1, b.p0, b.p1})
+          if (onSegment(end, a.p0, a.p1) && onSegment(end, b.p0, b.p1)) shared.push_back(end);
       std::vector<double> deltas;
       for (V3 s : shared) {
         const auto ta0 = a.timesAt(s), tb0 = b.timesAt(s);
@@ -236,7 +237,7 @@ inline PointScan scanPoints(const Track& ta, const Track& tb, double headway = k
       }
       for (double d1 : deltas)
         for (double d2 : deltas)
-          if ((d1 < 0 && d2 > 0) || d1 == 0) scan.gap = 0;
+          if (d1 < 0 && d2 > 0) scan.gap = 0;
     }
   return scan;
 }
