@@ -1,8 +1,20 @@
 #pragma once
-// What the property tests need to know of a listed solver beyond mapf::SolverInfo.
+// What the property tests need to know of a listed solver beyond mapf::SolverInfo, and how
+// they run it.
 #include <string>
 
+#include <mapf/api/solve.hpp>
+#include <mapf/solvers/solver.hpp>
+
 namespace mapf::test {
+
+/// Runs the listed solver `name` (default parameters) on `problem` for at most `seconds`, as
+/// the solver returns it: not through mapf::solve, which may check the plan itself, so that
+/// the tests see every plan a solver makes.
+inline SolveResult runListed(const std::string& name, const Problem& problem, double seconds) {
+  const auto solver = makeSolver(name, SolverParams{});
+  return runSolver(*solver, problem, Deadline::in(seconds));
+}
 
 /// Solvers whose plans are timed by the edges' lengths over the agents' speeds (continuous
 /// time), not by unit steps: their optimum is not the discrete one (ccbs:

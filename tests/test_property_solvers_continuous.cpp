@@ -181,7 +181,7 @@ struct SolverTally {
 void checkSolver(const SolverInfo& info, const Instance& inst, const LoneBound& bound,
                  SolverTally& t) {
   const Problem& p = inst.problem;
-  const SolveResult r = solve(p, info.name, 10);
+  const SolveResult r = runListed(info.name, p, 10);
   if (r.status == SolveStatus::Timeout) {
     ++t.timeouts;
     return;
@@ -296,7 +296,7 @@ TEST(PropertySolversContinuous, OptimalDiscreteSolversMatchTheJointStateSearchFo
     ++compared;
     const Instance inst{p, bodies, "grid4"};
     for (const SolverInfo& info : listed) {
-      const SolveResult r = solve(p, info.name, 10);
+      const SolveResult r = runListed(info.name, p, 10);
       if (r.status != SolveStatus::Solved) continue;
       SCOPED_TRACE("solver " + info.name);
       EXPECT_EQ(planFailures(inst, r.plan), "");

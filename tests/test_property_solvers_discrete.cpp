@@ -121,7 +121,7 @@ void checkSolver(const SolverInfo& info, const Instance& inst, const BruteForceR
   const Objective obj = rules.objective;
   const bool feasible = best.status == BruteForceResult::Solved;
   // Solvers cannot always prove infeasibility (CBS): a short limit then.
-  const SolveResult r = solve(p, info.name, feasible ? 5 : 0.05);
+  const SolveResult r = runListed(info.name, p, feasible ? 5 : 0.05);
   if (r.status == SolveStatus::Timeout) {
     t.timeouts += feasible;
     return;
