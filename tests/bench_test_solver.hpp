@@ -20,13 +20,15 @@ namespace mapf::testing {
 class BenchTestSolver : public Solver {
  public:
   BenchTestSolver() {
-    declareParam("solve_up_to", "1000", "largest agent count solved");
-    declareParam("crash_at", "0", "abort() at this agent count");
-    declareParam("hang_at", "0", "ignore the deadline at this agent count");
-    declareParam("infeasible_at", "0", "report infeasible at this agent count");
-    declareParam("spin_at", "0", "compute until the deadline at this agent count");
-    declareParam("plan", "none", "none | stay | cbs-lying");
-    declareParam("busy_at", "0", "compute forever, ignoring the deadline, at this agent count");
+    const ParamDomain count = ParamDomain::integer(0, 1e6);
+    declareParam("solve_up_to", "1000", count, "largest agent count solved");
+    declareParam("crash_at", "0", count, "abort() at this agent count");
+    declareParam("hang_at", "0", count, "ignore the deadline at this agent count");
+    declareParam("infeasible_at", "0", count, "report infeasible at this agent count");
+    declareParam("spin_at", "0", count, "compute until the deadline at this agent count");
+    declareParam("plan", "none", ParamDomain::oneOf({"none", "stay", "cbs-lying"}),
+                 "none | stay | cbs-lying");
+    declareParam("busy_at", "0", count, "compute forever, ignoring the deadline, at this agent count");
   }
   std::string name() const override { return "bench-test"; }
   std::string description() const override { return "test stand-in"; }

@@ -85,7 +85,7 @@ TEST(IoGraphMl, Reads3dDirected) {
 }
 
 TEST(IoGraphMl, ReadsContinuousCbsRoadmaps) {
-  const Graph ex = readGraphMl(benchmarkData("ccbs/Examples/roadmap.xml"));
+  const Graph ex = readGraphMl(benchmarkData("ccbs/Examples/roadmap.xml"), EdgeWeights::Euclidean);
   EXPECT_EQ(ex.numVertices(), 170);
   EXPECT_EQ(ex.position(0).x, 70);
   EXPECT_EQ(ex.position(0).y, 182);
@@ -93,19 +93,21 @@ TEST(IoGraphMl, ReadsContinuousCbsRoadmaps) {
   EXPECT_EQ(ex.numEdges(), 698);  // e0..e697, each direction listed
   EXPECT_TRUE(ex.hasEdge(89, 155));
   EXPECT_TRUE(ex.hasEdge(155, 89));
-  EXPECT_EQ(ex.edgeWeight(89, 155), 1.0);  // the file's (OMPL default) weight
+  EXPECT_DOUBLE_EQ(*ex.edgeWeight(89, 155), ex.distance(89, 155));
+  // The file's weights (1, OMPL's default) are shorter than the edges: a weight is a length.
+  expectInputError([] { readGraphMl(benchmarkData("ccbs/Examples/roadmap.xml")); },
+                   "roadmap.xml:", "is below the distance");
 
-  const Graph len = readGraphMl(benchmarkData("ccbs/Examples/roadmap.xml"), EdgeWeights::Euclidean);
-  EXPECT_DOUBLE_EQ(*len.edgeWeight(89, 155), len.distance(89, 155));
-
-  const Graph sparse = readGraphMl(benchmarkData("ccbs/Instances/roadmaps/sparse/map.xml"));
+  const Graph sparse =
+      readGraphMl(benchmarkData("ccbs/Instances/roadmaps/sparse/map.xml"), EdgeWeights::Euclidean);
   EXPECT_EQ(sparse.numVertices(), 170);
   // n85 and n120 sit at the same point, joined both ways by an edge of length 0.
   const Graph sparseLen =
       readGraphMl(benchmarkData("ccbs/Instances/roadmaps/sparse/map.xml"), EdgeWeights::Euclidean);
   EXPECT_EQ(sparseLen.edgeWeight(85, 120), 0.0);
   EXPECT_EQ(sparseLen.edgeWeight(120, 85), 0.0);
-  const Graph dense = readGraphMl(benchmarkData("ccbs/Instances/roadmaps/dense/map.xml"));
+  const Graph dense =
+      readGraphMl(benchmarkData("ccbs/Instances/roadmaps/dense/map.xml"), EdgeWeights::Euclidean);
   EXPECT_EQ(dense.numVertices(), 878);
   EXPECT_GT(dense.numEdges(), sparse.numEdges());
   // Every edge is listed both ways.
@@ -195,7 +197,7 @@ TEST(IoGraphMl, WriteReadRoundTrip) {
   g.addVertex({-7, 1e-7});
   g.addEdge(0, 1);
   g.addEdge(1, 0);
-  g.addEdge(1, 2, 0.1);
+  g.addEdge(1, 2, 8.1);  // longer than the straight line (7.75), as a weight may be
   g.addEdge(2, 0, 12);
   const std::string path = mapf::testing::scratchDir() + "/roundtrip.graphml";
   writeGraphMl(path, g);
@@ -209,9 +211,9 @@ TEST(IoGraphMl, WriteReadRoundTrip) {
   writeGraphMl(path, g3);
   expectSameGraph(g3, readGraphMl(path));
 
-  // Continuous-CBS roadmaps survive a round trip, with file weights and with lengths
-  // (including the zero-length edge of the sparse roadmap).
-  const Graph ccbs = readGraphMl(benchmarkData("ccbs/Examples/roadmap.xml"));
+  // Continuous-CBS roadmaps survive a round trip with their lengths (including the
+  // zero-length edge of the sparse roadmap).
+  const Graph ccbs = readGraphMl(benchmarkData("ccbs/Examples/roadmap.xml"), EdgeWeights::Euclidean);
   writeGraphMl(path, ccbs);
   expectSameGraph(ccbs, readGraphMl(path));
   const Graph lengths =

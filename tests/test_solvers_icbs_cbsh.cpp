@@ -5,6 +5,7 @@
 #include <map>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -210,11 +211,11 @@ TEST(SolversIcbsCbsh, MddOfACorridorAndAnOpenGrid) {
   EXPECT_EQ(m2.singleton(1), kNoVertex);
 }
 
-TEST(SolversIcbsCbsh, UnknownHeuristicIsAnError) {
-  Problem p = test::gridProblem({"A.a"});
-  const SolveResult r = solveWith({"cbsh", {{"heuristic", "xyz"}}}, p, 1);
-  EXPECT_EQ(r.status, SolveStatus::Error);
-  EXPECT_NE(r.message.find("heuristic"), std::string::npos);
+TEST(SolversIcbsCbsh, UnknownHeuristicIsRefusedWhenSet) {
+  registerBuiltinSolvers();
+  std::unique_ptr<Solver> s = makeSolver("cbsh");
+  EXPECT_THROW(s->setParam("heuristic", "xyz"), std::invalid_argument);
+  EXPECT_EQ(s->param("heuristic"), "wdg");
 }
 
 // Sum of costs against the published optima (vertex, edge, swapping forbidden, stay at

@@ -17,6 +17,7 @@
 #include <mapf/io/grid_problem.hpp>
 #include <mapf/io/output_file.hpp>
 #include <mapf/io/movingai.hpp>
+#include <mapf/io/text_util.hpp>
 #include <mapf/solvers/builtin_solvers.hpp>
 #include <mapf/solvers/solver.hpp>
 #include <mapf/util/input_error.hpp>
@@ -207,7 +208,7 @@ std::vector<ScenarioInput> loadScenarios(const std::vector<std::string>& paths, 
     }
     s.agents = agentsFromScenario(grid, tasks, p, limit);
     if (!tasks.empty() && tasks.front().mapName != fileBaseName(mapPath))
-      std::cerr << "mapf bench: warning: " << p << " is for map " << tasks.front().mapName
+      std::cerr << "mapf bench: warning: " << oneLine(p) << " is for map " << oneLine(tasks.front().mapName)
                 << ", not " << fileBaseName(mapPath) << "\n";
     out.push_back(std::move(s));
   }
@@ -379,12 +380,10 @@ int runBench(int argc, char** argv, int first) {
   try {
     registerBuiltinSolvers();
     return merge ? runMerge(argc, argv, first + 1) : runSweep(argc, argv, first);
-  } catch (const cli::UsageError& e) {
-    std::cerr << command << ": " << e.what() << "\n";
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << command << ": " << e.what() << "\n";
+  } catch (const std::exception& e) {  // UsageError and the rest: the input they echo escaped
+    std::cerr << command << ": " << oneLine(e.what()) << "\n";
   }
   return 2;
 }

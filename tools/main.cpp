@@ -8,6 +8,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "process_exit.hpp"
+#include <mapf/io/text_util.hpp>
 #include <mapf/util/input_error.hpp>
 #ifdef MAPF_HAVE_GEOMETRY
 #include <mapf/geometry/register.hpp>
@@ -41,7 +42,7 @@ int dispatch(const std::string& cmd, int argc, char** argv) {
     std::cout << kUsage;
     return 0;
   }
-  std::cerr << "mapf: unknown command '" << cmd << "' (try mapf help)\n";
+  std::cerr << "mapf: unknown command '" << mapf::oneLine(cmd) << "' (try mapf help)\n";
   return 2;
 }
 
@@ -58,10 +59,8 @@ int run(int argc, char** argv) {
     return dispatch(cmd, argc, argv);
   } catch (const mapf::InputError& e) {
     std::cerr << e.what() << "\n";
-  } catch (const mapf::cli::UsageError& e) {
-    std::cerr << "mapf " << cmd << ": " << e.what() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "mapf " << cmd << ": " << e.what() << "\n";
+  } catch (const std::exception& e) {  // UsageError and the rest: the input they echo escaped
+    std::cerr << "mapf " << mapf::oneLine(cmd) << ": " << mapf::oneLine(e.what()) << "\n";
   }
   return 2;
 }

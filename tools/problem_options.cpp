@@ -1,5 +1,6 @@
 #include "problem_options.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <stdexcept>
 
@@ -113,7 +114,7 @@ void applyRuleOptions(const Args& args, Rules& rules) {
 void applyAgentOptions(const Args& args, Problem& p) {
   if (args.has("--radius")) {
     const double r = args.doubleOr("--radius", 0);
-    if (!(r >= 0)) throw UsageError("--radius must be >= 0");
+    if (!(r >= 0 && std::isfinite(r))) throw UsageError("--radius must be a finite number >= 0");
     for (Agent& a : p.agents) {
       a.radius = r;
       a.shape.clear();  // a disc, whatever shape the instance file gave
@@ -180,9 +181,10 @@ int countSources(const Args& args) {
   return n;
 }
 
-Problem loadSceneProblem(const Args& args, SceneWithoutRoadmap withoutRoadmap) {
+Problem loadSceneProblem(const Args& args, SceneWithoutRoadmap withoutRoadmap,
+                         std::optional<roadmaps::Scene>* keep) {
   if (args.has("--tasks")) throw UsageError("--scene gives the agents; --tasks does not apply");
-  const roadmaps::Scene scene = roadmaps::readScene(*args.get("--scene"));
+  roadmaps::Scene scene = roadmaps::readScene(*args.get("--scene"));
   const bool endpoints = !args.has("--roadmap") && withoutRoadmap == SceneWithoutRoadmap::Endpoints;
   Problem p = roadmaps::makeSceneProblem(scene, endpoints ? roadmaps::endpointGraph(scene) : sceneRoadmap(args, scene));
   if (args.has("--agents")) {
@@ -193,15 +195,11 @@ Problem loadSceneProblem(const Args& args, SceneWithoutRoadmap withoutRoadmap) {
   }
   p.mapName = fileBaseName(args.getOr("--roadmap", *args.get("--scene")));
   p.scenName = fileBaseName(*args.get("--scene"));
+  if (keep) *keep = std::move(scene);
   return p;
 }
 
 }  // namespace
-
-std::optional<roadmaps::Scene> sceneOption(const Args& args) {
-  if (!args.has("--scene")) return std::nullopt;
-  return roadmaps::readScene(*args.get("--scene"));
-}
 
 std::shared_ptr<const Graph> sceneRoadmap(const Args& args, const roadmaps::Scene& scene) {
   if (auto r = args.get("--roadmap"))
@@ -221,12 +219,13 @@ std::optional<double> ccbsConfigTimeLimit(const Args& args) {
   return readCcbsConfig(*args.get("--ccbs-config")).timelimit;
 }
 
-Problem loadProblem(const Args& args, SceneWithoutRoadmap scene) {
+Problem loadProblem(const Args& args, SceneWithoutRoadmap scene,
+                    std::optional<roadmaps::Scene>* keepScene) {
   Problem p;
   if (countSources(args) > 1)
     throw UsageError("give one of --instance, --map, --roadmap, --ccbs-map or --scene");
   if (args.has("--scene")) {
-    p = loadSceneProblem(args, scene);
+    p = loadSceneProblem(args, scene, keepScene);
   } else if (args.has("--roadmap")) {
     p = loadRoadmapProblem(args);
   } else if (args.has("--ccbs-map")) {

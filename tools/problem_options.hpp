@@ -30,10 +30,11 @@ enum class SceneWithoutRoadmap {
 };
 /// The help text block for the problem options (what --scene without --roadmap means).
 std::string problemOptionsHelp(SceneWithoutRoadmap scene = SceneWithoutRoadmap::BuildOne);
-/// Builds the problem; throws InputError for bad files and UsageError for bad options.
-Problem loadProblem(const Args& args, SceneWithoutRoadmap scene = SceneWithoutRoadmap::BuildOne);
-/// The scene of --scene, if given.
-std::optional<roadmaps::Scene> sceneOption(const Args& args);
+/// Builds the problem; throws InputError for bad files and UsageError for bad options. With
+/// --scene, the scene is also kept in `*keepScene` when that is given: it is read only once,
+/// since it may come through a pipe.
+Problem loadProblem(const Args& args, SceneWithoutRoadmap scene = SceneWithoutRoadmap::BuildOne,
+                    std::optional<roadmaps::Scene>* keepScene = nullptr);
 /// The roadmap for a scene: --roadmap, else one built with the default options (PRM,
 /// 200 vertices, seed 1; a note on stderr).
 std::shared_ptr<const Graph> sceneRoadmap(const Args& args, const roadmaps::Scene& scene);

@@ -61,8 +61,8 @@ Solvers:
     h += "  " + name + std::string(name.size() < 12 ? 12 - name.size() : 1, ' ') +
          s->description() + (s->optimal() ? " (optimal)" : "") + "\n";
     for (const ParamSpec& p : s->params())
-      h += "      --param " + p.name + "=... (default " + p.defaultValue + "): " + p.description +
-           "\n";
+      h += "      --param " + p.name + "=... (default " + p.defaultValue + "; " + p.accepts +
+           "): " + p.description + "\n";
   }
   return h;
 }

@@ -1,5 +1,6 @@
 // mapf validate: checks a plan with the independent validators (discrete or continuous).
 #include <iostream>
+#include <optional>
 
 #include <mapf/api/validate.hpp>
 #include <mapf/io/plan_io.hpp>
@@ -88,7 +89,8 @@ int runValidate(int argc, char** argv, int first) {
   }
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   if (!args.has("--plan")) throw UsageError("--plan FILE is required");
-  Problem problem = loadProblem(args, SceneWithoutRoadmap::Endpoints);
+  std::optional<roadmaps::Scene> scene;
+  Problem problem = loadProblem(args, SceneWithoutRoadmap::Endpoints, &scene);
   std::vector<std::string> offGraph;
   const bool freeSpace = args.has("--scene") && !args.has("--roadmap");
   const Plan plan = freeSpace ? readPlanInFreeSpace(*args.get("--plan"), problem)
@@ -106,7 +108,7 @@ int runValidate(int argc, char** argv, int first) {
     report.valid = false;
     report.errors = offGraph;
   }
-  if (const auto scene = sceneOption(args)) roadmaps::appendObstacleContacts(report, *scene, problem, plan);
+  if (scene) roadmaps::appendObstacleContacts(report, *scene, problem, plan);
   if (args.has("--json"))
     std::cout << validationReportJson(report) << std::endl;
   else

@@ -39,7 +39,9 @@ std::shared_ptr<Graph> makeGraph(const py::object& points, const py::object& edg
                                   std::to_string(graph->numVertices() - 1));
     if (u == v) throw std::invalid_argument(what + " is a self-loop (waiting is always possible)");
     const double weight = w.empty() ? graph->distance(int(u), int(v)) : w[k];
-    if (!(weight >= 0)) throw std::invalid_argument(what + ": weights must be >= 0");
+    if (!w.empty())
+      if (const std::string why = edgeWeightRefusal(*graph, int(u), int(v), weight); !why.empty())
+        throw std::invalid_argument(what + ": " + why);
     graph->addEdge(int(u), int(v), weight);
     if (!directed) graph->addEdge(int(v), int(u), weight);
   }
@@ -161,8 +163,10 @@ A roadmap from arrays.
 
 points: (V, 2) or (V, 3) floats, the vertices' coordinates (vertex i is row i).
 edges: (E, 2) vertex ids; each edge (u, v) is added both ways unless directed=True.
-weights: E numbers >= 0, or None for the Euclidean lengths of the edges.
-Raises ValueError for ids out of range, self-loops or bad shapes.
+weights: E numbers, or None for the Euclidean lengths of the edges. A weight is its edge's
+length (a move takes length / speed in continuous time): > 0 and at least the Euclidean
+distance between the two vertices.
+Raises ValueError for ids out of range, self-loops, bad weights or bad shapes.
 )doc")
       .def_property_readonly("num_vertices", &Graph::numVertices, "Number of vertices V.")
       .def_property_readonly("num_edges", &Graph::numEdges,

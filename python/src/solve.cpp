@@ -110,6 +110,8 @@ void bindSolve(py::module_& m) {
       .def_readonly("default", &ParamSpec::defaultValue,
                     "Its default value, as text (\"on\", \"2\", ...).")
       .def_readonly("description", &ParamSpec::description, "What it does, in one line.")
+      .def_readonly("accepts", &ParamSpec::accepts,
+                    "The values it takes, in words (\"on or off\", \"cg, dg or wdg\", ...).")
       .def("__repr__", [](const ParamSpec& p) {
         return "<mapf.SolverParam " + p.name + "=" + p.defaultValue + ">";
       });

@@ -38,6 +38,11 @@ def test_unknown_solver_parameter_and_value(empty8):
         mapf.solve(problem, "cbs", 5, params={"no_such_param": 1})
     with pytest.raises(ValueError):
         mapf.solve(problem, "cbsh", 5, params={"triples": "maybe"})
+    # Values are checked before solving; the message names the parameter, value and domain.
+    with pytest.raises(ValueError, match="parameter seed of solver pp must be an integer"):
+        mapf.solve(problem, "pp", 5, params={"seed": -1})
+    with pytest.raises(ValueError, match="parameter wdg_budget .* not '2.5'"):
+        mapf.solve(problem, "cbsh", 5, params={"wdg_budget": 2.5})
     with pytest.raises(ValueError):
         mapf.solve(problem, "cbs", time_limit=0)
     with pytest.raises(TypeError):
@@ -51,6 +56,7 @@ def test_solvers_are_listed_with_parameters():
     assert all(s.description for s in solvers.values())
     params = {p.name: p for p in solvers["cbsh"].params}
     assert params["heuristic"].default == "wdg" and params["heuristic"].description
+    assert params["heuristic"].accepts == "cg, dg or wdg"
 
 
 def test_parameters_from_python_values(empty8):

@@ -46,6 +46,11 @@ def test_weights_and_directed_edges():
         mapf.Graph(points, [[0, 4]])
     with pytest.raises(ValueError, match="one number per edge"):
         mapf.Graph(points, edges, weights=[1, 2])
+    # A weight is the edge's length: no free moves, none shorter than the straight line.
+    with pytest.raises(ValueError, match="free"):
+        mapf.Graph(points, edges, weights=[0, 1, 1, 1, 5])
+    with pytest.raises(ValueError, match="below the distance"):
+        mapf.Graph(points, edges, weights=[1, 1, 1, 1, 1])
 
 
 def test_a_3d_roadmap():

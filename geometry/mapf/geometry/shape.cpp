@@ -179,7 +179,7 @@ const char* Shape::typeName() const {
 
 double Shape::boundingRadius() const {
   double r = 0;
-  for (const Vec3& p : core_) r = std::max(r, p.norm());
+  for (const Vec3& p : core_) r = std::max(r, std::hypot(p.x(), p.y(), p.z()));  // no overflow
   return r + roundRadius_;
 }
 

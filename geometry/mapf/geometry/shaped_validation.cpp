@@ -101,6 +101,20 @@ class CellSweep {
     const Motion motion = a.v == b.v ? Motion::wait(toPoint(p), 0, 1)
                                      : Motion::move(toPoint(p), toPoint(q), 0, 1);
     const GridMap& map = problem_.grid->map();
+    const std::string who = "agent " + std::to_string(i) + ": ";
+    const std::string resting =
+        shape.describe() + " at " + describe(problem_, a.v) + " (t = " + num(a.t) + ")";
+    const std::string moving = "move at t = " + num(a.t) + " from " + describe(problem_, a.v) +
+                               " to " + describe(problem_, b.v) + " sweeps its " + shape.describe();
+    // The box is the shape's own (tight) box: reaching past the ring of outside cells around
+    // the map, the shape overlaps an outside cell farther out. Checked first, so that the
+    // cells scanned below stay within that ring however large the shape is.
+    if (lo.x() < -1.5 || lo.y() < -1.5 || hi.x() > map.width() + 0.5 ||
+        hi.y() > map.height() + 0.5) {
+      errors_.push_back(who + (a.v == b.v ? resting + " reaches" : moving) +
+                        " outside the map (the cells around it count as blocked)");
+      return;
+    }
     for (int y = static_cast<int>(std::floor(lo.y() - 0.5));
          y <= static_cast<int>(std::ceil(hi.y() + 0.5)); ++y)
       for (int x = static_cast<int>(std::floor(lo.x() - 0.5));
@@ -108,14 +122,8 @@ class CellSweep {
         if (!map.blocked(x, y)) continue;  // cells outside the map count as blocked
         if (!pair.collide(motion, Motion::wait(Point{double(x), double(y), 0}, 0, 1))) continue;
         const std::string cell = "(" + std::to_string(x) + ", " + std::to_string(y) + ")";
-        const std::string who = "agent " + std::to_string(i) + ": ";
-        if (a.v == b.v)
-          errors_.push_back(who + shape.describe() + " at " + describe(problem_, a.v) +
-                            " (t = " + num(a.t) + ") overlaps blocked cell " + cell);
-        else
-          errors_.push_back(who + "move at t = " + num(a.t) + " from " + describe(problem_, a.v) +
-                            " to " + describe(problem_, b.v) + " sweeps its " + shape.describe() +
-                            " over blocked cell " + cell);
+        errors_.push_back(who + (a.v == b.v ? resting + " overlaps" : moving + " over") +
+                          " blocked cell " + cell);
         return;
       }
   }

@@ -4,6 +4,7 @@
 
 #include <mapf/api/confirm.hpp>
 #include <mapf/api/validate.hpp>
+#include <mapf/io/text_util.hpp>
 #include <mapf/solvers/builtin_solvers.hpp>
 #include <mapf/validate/shaped_validator.hpp>
 
@@ -25,7 +26,7 @@ std::unique_ptr<Solver> makeSolver(const std::string& name, const SolverParams& 
   if (!solver) {
     std::string known;
     for (const std::string& n : solverNames()) known += (known.empty() ? "" : ", ") + n;
-    throw std::invalid_argument("unknown solver '" + name + "' (known: " + known + ")");
+    throw std::invalid_argument("unknown solver '" + oneLine(name) + "' (known: " + known + ")");
   }
   for (const auto& [key, value] : params) solver->setParam(key, value);
   return solver;

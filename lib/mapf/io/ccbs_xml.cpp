@@ -256,6 +256,8 @@ std::vector<CcbsTask> readCcbsTasks(const std::string& path) {
                        "<agent> has neither start_i/start_j/goal_i/goal_j nor start_id/goal_id");
     tasks.push_back(t);
   }
+  if (tasks.empty())
+    throw InputError(path, root->GetLineNum(), "no agents: the task file has no <agent> in <root>");
   return tasks;
 }
 

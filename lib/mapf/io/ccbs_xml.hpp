@@ -45,7 +45,7 @@ struct CcbsTask {
   int goalId = -1;        ///< goal vertex
   int line = 0;           ///< line of the element, for messages
 };
-/// The agents of a task file in document order; throws InputError.
+/// The agents of a task file in document order; throws InputError, also when it has none.
 std::vector<CcbsTask> readCcbsTasks(const std::string& path);
 
 /// Agents of a task file on a grid: the first `numAgents` (all when < 0), with the given

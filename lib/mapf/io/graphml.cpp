@@ -170,10 +170,21 @@ class GraphMlReader {
       }
       if (weight && *weight < 0) fail(e, "edge weight " + json::formatNumber(*weight) + " is negative");
       if (from == to) continue;  // a self-loop adds nothing: waiting is always allowed
+      if (weight && weights_ == EdgeWeights::FromFile) checkLength(e, graph, from, to, *weight);
       const double w = weight && weights_ == EdgeWeights::FromFile ? *weight : graph.distance(from, to);
       graph.addEdge(from, to, w);
       if (undirected) graph.addEdge(to, from, w);
     }
+  }
+
+  // A weight taken from the file is the edge's length (model/graph.hpp: edgeWeightRefusal).
+  void checkLength(const XMLElement* e, const Graph& graph, VertexId from, VertexId to,
+                   double weight) const {
+    const std::string why = edgeWeightRefusal(graph, from, to, weight);
+    if (!why.empty())
+      fail(e, "edge " + std::string(e->Attribute("source")) + " -> " + e->Attribute("target") +
+                  ": " + why + "; leave the weight out for the Euclidean length, or read the "
+                               "file with Euclidean lengths (\"edge_weights\": \"length\")");
   }
 
   const std::string& path_;

@@ -12,12 +12,16 @@
 //   keys named "x", "y" (and "z"), else from the node's first <data> child (Continuous-CBS).
 //   All nodes must have the same number of coordinates; 3 make a 3D graph.
 // - Weights come from the edge key with attr.name "weight" (or its <default>); they must be
-//   finite and not negative. (Zero occurs: Continuous-CBS's sparse roadmap has two nodes at
-//   one point, n85 and n120, joined by an edge of length 0.) An edge's "directed" attribute overrides the graph's edgedefault.
+//   finite and not negative. A weight is the edge's length (a move takes length / speed in
+//   continuous time), so with EdgeWeights::FromFile it must also be at least the Euclidean
+//   distance between the nodes, and > 0 unless they are at one point (edgeWeightRefusal,
+//   model/graph.hpp). (Length 0 occurs: Continuous-CBS's sparse roadmap has two nodes at one
+//   point, n85 and n120, joined by an edge.) An edge's "directed" attribute overrides the
+//   graph's edgedefault.
 // - Self-loops are skipped (waiting is always possible); a repeated edge is kept once.
 // - Continuous-CBS's own roadmaps carry weight 1 on every edge (OMPL's default edge weight),
 //   while Continuous-CBS itself uses the Euclidean length: read them with
-//   EdgeWeights::Euclidean to get the lengths Continuous-CBS plans with.
+//   EdgeWeights::Euclidean (with FromFile they are refused: 1 is shorter than most edges).
 #include <string>
 
 #include <mapf/model/graph.hpp>

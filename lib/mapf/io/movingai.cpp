@@ -147,6 +147,8 @@ std::vector<ScenarioTask> readMovingAiScenario(const std::string& path) {
     }
     tasks.push_back(t);
   }
+  if (tasks.empty())
+    throw InputError(path, 0, "no agents: a scenario has one line per agent after its 'version' line");
   return tasks;
 }
 

@@ -26,7 +26,8 @@ struct ScenarioTask {
   int line = 0;              ///< line in the .scen file, for messages
 };
 
-/// Reads a "version 1" .scen file (tab- or space-separated). Throws InputError.
+/// Reads a "version 1" .scen file (tab- or space-separated). Throws InputError, also for a
+/// file without agents.
 std::vector<ScenarioTask> readMovingAiScenario(const std::string& path);
 
 }  // namespace mapf

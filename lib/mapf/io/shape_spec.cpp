@@ -28,7 +28,7 @@ void rejectExtra(const std::string& type, bool present, const char* member) {
   if (present) throw ShapeSpecError("a " + type + " shape has no \"" + member + "\"");
 }
 
-double norm(const P3& p) { return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]); }
+double norm(const P3& p) { return std::hypot(p[0], p[1], p[2]); }  // no overflow of the squares
 P3 sub(const P3& a, const P3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 P3 cross(const P3& a, const P3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
@@ -153,18 +153,18 @@ ShapeSpec shapeSpec(const std::string& type, const ShapeParams& p) {
     if (p.size.size() != 2 && p.size.size() != 3)
       throw ShapeSpecError("a box shape needs \"size\": [w, h] or [w, h, d]");
     const char* names[] = {"box width", "box height", "box depth"};
-    double squares = 0;
+    P3 corner{0, 0, 0};
     s.text = "box:";
     for (size_t k = 0; k < p.size.size(); ++k) {
       requirePositive(p.size[k], names[k]);
-      squares += p.size[k] * p.size[k] / 4;
+      corner[k] = p.size[k] / 2;
       s.text += (k ? "x" : "") + num(p.size[k]);
     }
     const double yaw = p.yaw.value_or(0);
     requireFinite(yaw, "box yaw");
     if (yaw != 0) s.text += "@" + num(yaw);
     s.dimension = static_cast<int>(p.size.size());
-    s.boundingRadius = std::sqrt(squares);  // a corner (the yaw does not change it)
+    s.boundingRadius = norm(corner);  // a corner (the yaw does not change it)
   } else if (type == "capsule") {
     rejectExtra(type, p.yaw.has_value(), "yaw");
     rejectExtra(type, !p.size.empty(), "size");
@@ -197,6 +197,9 @@ ShapeSpec shapeSpec(const std::string& type, const ShapeParams& p) {
     throw ShapeSpecError("unknown shape type \"" + type +
                          "\" (disc, box, polygon, sphere, capsule, mesh)");
   }
+  if (!std::isfinite(s.boundingRadius))
+    throw ShapeSpecError("the " + type + " is too large: its farthest point from the agent's "
+                         "reference point is beyond the largest number");
   return s;
 }
 

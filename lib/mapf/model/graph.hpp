@@ -3,6 +3,7 @@
 // weighted edges. Grids and roadmaps are both Graphs; an undirected edge is stored once
 // each way. Vertex ids are dense, 0..numVertices()-1.
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace mapf {
@@ -66,5 +67,14 @@ class Graph {
   std::vector<Point> positions_;
   std::vector<std::vector<Edge>> out_;
 };
+
+/// Why `weight` cannot be the weight of the edge from -> to of `graph` (from != to), or ""
+/// when it can. A weight is the edge's length (in continuous time a move takes length /
+/// speed; discrete time counts one step per move whatever the weight): at least the
+/// Euclidean distance between the two vertices, up to the rounding of coordinates written
+/// with 6 significant digits (as OMPL writes them), 2e-5 x (the distance + the largest
+/// coordinate's magnitude); and > 0 unless the two vertices are at one point, so that no
+/// move between two points is free.
+std::string edgeWeightRefusal(const Graph& graph, VertexId from, VertexId to, double weight);
 
 }  // namespace mapf

@@ -1,5 +1,6 @@
 #include <mapf/search/footprint_table.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -67,11 +68,14 @@ FootprintTable::Block& FootprintTable::block(int fa, int fb, int da, int db) con
   if (!slot) {
     slot = std::make_unique<Block>();
     // Colliding needs the reference points closer than both bounding radii at some moment;
-    // they start `offset` apart and each moves at most its move's length.
+    // they start `offset` apart and each moves at most its move's length. Two cells of the
+    // grid are never farther apart than its larger side, whatever the radii (which may be
+    // too large for an int).
     const double reach = geometry_->boundingRadius(fa) + geometry_->boundingRadius(fb) +
                          length(dirs_[da]) + length(dirs_[db]);
-    slot->reach = static_cast<int>(std::floor(reach)) + 1;
-    const int side = 2 * slot->reach + 1;
+    const double widest = std::max(grid_.map().width(), grid_.map().height());
+    slot->reach = static_cast<int>(std::min(std::floor(reach) + 1, widest));
+    const size_t side = 2 * static_cast<size_t>(slot->reach) + 1;
     slot->hit.assign(side * side, -1);
   }
   return *slot;
@@ -79,7 +83,8 @@ FootprintTable::Block& FootprintTable::block(int fa, int fb, int da, int db) con
 
 bool FootprintTable::lookup(Block& blk, int fa, int fb, int da, int db, int dx, int dy) const {
   if (dx < -blk.reach || dx > blk.reach || dy < -blk.reach || dy > blk.reach) return false;
-  signed char& h = blk.hit[(dy + blk.reach) * (2 * blk.reach + 1) + dx + blk.reach];
+  const size_t side = 2 * static_cast<size_t>(blk.reach) + 1;
+  signed char& h = blk.hit[static_cast<size_t>(dy + blk.reach) * side + (dx + blk.reach)];
   if (h < 0) {
     const Cell a0{0, 0}, b0{dx, dy};
     const StepMotion a{at(a0), at({dirs_[da].x, dirs_[da].y})};

@@ -478,12 +478,12 @@ SolveResult CbsSolverBase::keepSearch(std::unique_ptr<CbsSearch> search, const D
 }
 
 CbsSolver::CbsSolver() {
-  declareParam("conflict_avoidance", "on",
+  declareParam("conflict_avoidance", "on", ParamDomain::onOff(),
                "low level prefers, among shortest paths, the one meeting fewest other paths");
-  declareParam("multi_constraint", "on",
+  declareParam("multi_constraint", "on", ParamDomain::onOff(),
                "large agents: each child forbids a set of mutually colliding actions (Li et "
                "al. 2019) instead of one");
-  declareParam("large_target", "on",
+  declareParam("large_target", "on", ParamDomain::onOff(),
                "large agents: target reasoning on overlaps with an agent resting at its target");
 }
 

@@ -163,11 +163,11 @@ bool CbshSearch::dependentTriples(const CbsNode& node, const std::vector<Weighte
 }
 
 CbshSolver::CbshSolver() {
-  declareParam("heuristic", "wdg", "high-level heuristic: cg, dg or wdg");
-  declareParam("triples", "on",
+  declareParam("heuristic", "wdg", ParamDomain::oneOf({"cg", "dg", "wdg"}), "high-level heuristic: cg, dg or wdg");
+  declareParam("triples", "on", ParamDomain::onOff(),
                "dg/wdg: also three-agent hyperedges (no conflict-free choice of cheapest paths "
                "for three agents whose pairs are independent)");
-  declareParam("wdg_budget", "16",
+  declareParam("wdg_budget", "16", ParamDomain::integer(0, 1e6),
                "WDG: expansions of each 2-agent CBS before its lower bound is taken");
   declareIcbsParams();
 }
@@ -190,21 +190,13 @@ SolveResult CbshSolver::solve(const Problem& problem, const Deadline& deadline) 
     bad.message = why;
     return bad;
   }
+  // (heuristic is cg, dg or wdg and wdg_budget in [0, 1e6]: checked when they were set)
   const std::string h = param("heuristic");
-  CbshHeuristic kind;
-  if (h == "cg") kind = CbshHeuristic::CG;
-  else if (h == "dg") kind = CbshHeuristic::DG;
-  else if (h == "wdg") kind = CbshHeuristic::WDG;
-  else {
-    bad.message = "cbsh: heuristic must be cg, dg or wdg, not '" + h + "'";
-    return bad;
-  }
+  const CbshHeuristic kind = h == "cg" ? CbshHeuristic::CG
+                             : h == "dg" ? CbshHeuristic::DG
+                                         : CbshHeuristic::WDG;
   const CbsOptions options = icbsOptions();
   const double budget = doubleParam("wdg_budget");
-  if (!(budget >= 0 && budget <= 1e6)) {
-    bad.message = "cbsh: wdg_budget must be a number of expansions in [0, 1e6]";
-    return bad;
-  }
   return keepSearch(
       std::make_unique<CbshSearch>(problem, options, kind, static_cast<int>(budget),
                                    boolParam("triples")),

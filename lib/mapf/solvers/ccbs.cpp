@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <deque>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <queue>
 #include <string>
@@ -725,27 +726,27 @@ SolveResult CcbsSearch::run() {
 class CcbsSolver : public Solver {
  public:
   CcbsSolver() {
-    declareParam("disjoint_splitting", "on", "disjoint splitting (landmark constraints)");
-    declareParam("cardinal", "on", "prefer cardinal, then semi-cardinal conflicts");
-    declareParam("heuristic", "on",
+    declareParam("disjoint_splitting", "on", ParamDomain::onOff(), "disjoint splitting (landmark constraints)");
+    declareParam("cardinal", "on", ParamDomain::onOff(), "prefer cardinal, then semi-cardinal conflicts");
+    declareParam("heuristic", "on", ParamDomain::onOff(),
                  "high-level heuristic: greedy matching of cardinal conflicts (sum of costs)");
-    declareParam("bypass", "on",
+    declareParam("bypass", "on", ParamDomain::onOff(),
                  "adopt an equal-cost replanned path with fewer conflicts instead of branching");
-    declareParam("target", "on",
+    declareParam("target", "on", ParamDomain::onOff(),
                  "target split for a move against an agent resting at its goal for good (final "
                  "arrival no earlier than T, or the move never again)");
-    declareParam("full_delay", "on",
+    declareParam("full_delay", "on", ParamDomain::onOff(),
                  "move/wait conflicts: delay the mover until the waiter has left when that "
                  "costs the waiter's child nothing more than the midpoint split");
-    declareParam("swap", "off",
+    declareParam("swap", "off", ParamDomain::onOff(),
                  "a move into a waiting agent that leaves back along the same edge: split on "
                  "the two whole traversals (swap split; sound, off by default: it pays only "
                  "with linger, and that was slower overall on the sparse roadmap)");
-    declareParam("linger", "off",
+    declareParam("linger", "off", ParamDomain::onOff(),
                  "move/wait splits count the mover as overlapping its arrival vertex for "
                  "R/speed after it arrives (sound; faster on some sparse-roadmap tasks, "
                  "slower on others)");
-    declareParam("precision", "0",
+    declareParam("precision", "0", ParamDomain::real(0, std::numeric_limits<double>::infinity()),
                  "bisection tolerance (time) of move/move unsafe interval ends; 0: exact to "
                  "double resolution (sound); p > 0 may forbid up to p of safe start times");
   }
@@ -793,25 +794,16 @@ class CcbsSolver : public Solver {
         return res;
       }
     }
-    CcbsOptions o;
-    try {
-      o.disjointSplitting = boolParam("disjoint_splitting");
-      o.cardinal = boolParam("cardinal");
-      o.heuristic = boolParam("heuristic");
-      o.bypass = boolParam("bypass");
-      o.targetSplits = boolParam("target");
-      o.fullDelay = boolParam("full_delay");
-      o.swapSplits = boolParam("swap");
-      o.linger = boolParam("linger");
-      o.precision = doubleParam("precision");
-    } catch (const std::exception& ex) {
-      res.message = ex.what();
-      return res;
-    }
-    if (!(o.precision >= 0)) {
-      res.message = "parameter precision must be >= 0";
-      return res;
-    }
+    CcbsOptions o;  // (each value was checked when it was set)
+    o.disjointSplitting = boolParam("disjoint_splitting");
+    o.cardinal = boolParam("cardinal");
+    o.heuristic = boolParam("heuristic");
+    o.bypass = boolParam("bypass");
+    o.targetSplits = boolParam("target");
+    o.fullDelay = boolParam("full_delay");
+    o.swapSplits = boolParam("swap");
+    o.linger = boolParam("linger");
+    o.precision = doubleParam("precision");
     const auto t0 = std::chrono::steady_clock::now();
     res = keep(std::make_unique<CcbsSearch>(problem, o, deadline)).run();
     res.stats.runtimeSeconds =

@@ -181,23 +181,23 @@ ConflictPtr IcbsSearch::chooseConflict(const CbsNode& node) const {
 }
 
 void CbsSolverBase::declareIcbsParams() {
-  declareParam("rectangle", "on",
+  declareParam("rectangle", "on", ParamDomain::oneOf({"start-goal", "generalized"}, true),
                "rectangle reasoning with barrier constraints for agents crossing a rectangle: "
                "on (= start-goal: the rectangle of their starts and targets), generalized "
                "(also rectangles spanned by the monotone pieces of the paths around the "
                "conflict, checked on the distances from the starts) or off (on only on "
                "4-neighbour grids with vertex conflicts forbidden)");
-  declareParam("corridor", "on",
+  declareParam("corridor", "on", ParamDomain::onOff(),
                "corridor reasoning with range constraints on the corridor's exits (on only "
                "with vertex and swapping conflicts forbidden)");
-  declareParam("disjoint", "off",
+  declareParam("disjoint", "off", ParamDomain::onOff(),
                "disjoint splitting of vertex conflicts (on only with vertex conflicts forbidden "
                "and stay-at-target)");
-  declareParam("target", "on",
+  declareParam("target", "on", ParamDomain::onOff(),
                "target reasoning: split conflicts at a finished agent's target on its path "
                "length (on only under stay-at-target with vertex conflicts forbidden)");
-  declareParam("bypass", "on", "adopt a child's paths when it has the same cost and fewer conflicts");
-  declareParam("conflict_avoidance", "on",
+  declareParam("bypass", "on", ParamDomain::onOff(), "adopt a child's paths when it has the same cost and fewer conflicts");
+  declareParam("conflict_avoidance", "on", ParamDomain::onOff(),
                "low level prefers, among shortest paths, the one meeting fewest other paths");
 }
 

@@ -217,7 +217,7 @@ SolveResult solveIcts(const Problem& problem, const Deadline& deadline, bool pai
 }
 
 IctsSolver::IctsSolver() {
-  declareParam("pairwise", "on", "prune cost vectors whose MDDs of two agents conflict");
+  declareParam("pairwise", "on", ParamDomain::onOff(), "prune cost vectors whose MDDs of two agents conflict");
 }
 
 std::string IctsSolver::description() const {

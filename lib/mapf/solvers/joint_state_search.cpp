@@ -296,7 +296,8 @@ SolveResult solveJointState(const Problem& problem, const Deadline& deadline, lo
 }
 
 JointStateSolver::JointStateSolver() {
-  declareParam("max_states", "20000000", "give up (status error) beyond this many joint states");
+  declareParam("max_states", "20000000", ParamDomain::integer(1, 1e18),
+               "give up (status error) beyond this many joint states");
 }
 
 SolveResult JointStateSolver::solve(const Problem& problem, const Deadline& deadline) {

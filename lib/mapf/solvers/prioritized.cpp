@@ -161,8 +161,10 @@ SolveResult planPrioritized(const Problem& problem, const std::vector<int>& orde
 }
 
 PrioritizedSolver::PrioritizedSolver() {
-  declareParam("order", "index", "priority order: index (agent 0 first) or random");
-  declareParam("seed", "0", "seed of the random order");
+  declareParam("order", "index", ParamDomain::oneOf({"index", "random"}),
+               "priority order: index (agent 0 first) or random");
+  declareParam("seed", "0", ParamDomain::integer(0, 9007199254740992.0),  // 2^53: exact
+               "seed of the random order");
 }
 
 std::string PrioritizedSolver::description() const {
@@ -174,15 +176,9 @@ std::string PrioritizedSolver::description() const {
 SolveResult PrioritizedSolver::solve(const Problem& problem, const Deadline& deadline) {
   std::vector<int> order(problem.numAgents());
   std::iota(order.begin(), order.end(), 0);
-  const std::string how = param("order");
-  if (how == "random") {
-    const double seed = doubleParam("seed");
-    if (seed < 0 || seed != static_cast<double>(static_cast<long long>(seed)))
-      throw std::invalid_argument("parameter seed must be a non-negative integer");
-    std::mt19937_64 rng(static_cast<unsigned long long>(seed));
+  if (param("order") == "random") {  // (else index; seed is an integer in [0, 2^53])
+    std::mt19937_64 rng(static_cast<unsigned long long>(doubleParam("seed")));
     std::shuffle(order.begin(), order.end(), rng);
-  } else if (how != "index") {
-    throw std::invalid_argument("parameter order must be index or random, not '" + how + "'");
   }
   return planPrioritized(problem, order, deadline);
 }

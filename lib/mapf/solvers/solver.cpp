@@ -1,7 +1,10 @@
 #include <mapf/solvers/solver.hpp>
 
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
+
+#include <mapf/io/text_util.hpp>
 
 namespace mapf {
 
@@ -16,9 +19,14 @@ const char* statusName(SolveStatus s) {
   return "error";
 }
 
-void Solver::declareParam(std::string name, std::string defaultValue, std::string description) {
+void Solver::declareParam(std::string name, std::string defaultValue, ParamDomain accepts,
+                          std::string description) {
+  if (!accepts.accepts(defaultValue))
+    throw std::logic_error("parameter " + name + ": its default '" + defaultValue +
+                           "' is not " + accepts.describe());
   values_[name] = defaultValue;
-  specs_.push_back({std::move(name), std::move(defaultValue), std::move(description)});
+  specs_.push_back({name, std::move(defaultValue), std::move(description), accepts.describe()});
+  domains_.emplace(std::move(name), std::move(accepts));
 }
 
 void Solver::setParam(const std::string& name, const std::string& value) {
@@ -26,34 +34,34 @@ void Solver::setParam(const std::string& name, const std::string& value) {
   if (it == values_.end()) {
     std::string known;
     for (const ParamSpec& s : specs_) known += (known.empty() ? "" : ", ") + s.name;
-    throw std::invalid_argument("solver " + this->name() + " has no parameter '" + name + "'" +
-                                (known.empty() ? "" : " (it has: " + known + ")"));
+    throw std::invalid_argument("solver " + this->name() + " has no parameter '" + oneLine(name) +
+                                "'" + (known.empty() ? "" : " (it has: " + known + ")"));
   }
+  const ParamDomain& domain = domains_.at(name);
+  if (!domain.accepts(value))
+    throw std::invalid_argument("parameter " + name + " of solver " + this->name() + " must be " +
+                                domain.describe() + ", not '" + oneLine(value) + "'");
   it->second = value;
 }
 
 std::string Solver::param(const std::string& name) const {
   auto it = values_.find(name);
-  if (it == values_.end()) throw std::invalid_argument("no parameter '" + name + "'");
+  if (it == values_.end()) throw std::invalid_argument("no parameter '" + oneLine(name) + "'");
   return it->second;
 }
 
+// The values were checked when they were set: what follows only reads them.
 bool Solver::boolParam(const std::string& name) const {
-  const std::string v = param(name);
-  if (v == "on" || v == "true" || v == "1" || v == "yes") return true;
-  if (v == "off" || v == "false" || v == "0" || v == "no") return false;
-  throw std::invalid_argument("parameter " + name + " must be on or off, not '" + v + "'");
+  bool on = false;
+  if (!parseOnOff(param(name), on))
+    throw std::logic_error("parameter " + name + " is not a switch");
+  return on;
 }
 
 double Solver::doubleParam(const std::string& name) const {
-  const std::string v = param(name);
-  try {
-    size_t used = 0;
-    double d = std::stod(v, &used);
-    if (used == v.size()) return d;
-  } catch (const std::exception&) {
-  }
-  throw std::invalid_argument("parameter " + name + " must be a number, not '" + v + "'");
+  const std::optional<double> d = parseFiniteNumber(param(name));
+  if (!d) throw std::logic_error("parameter " + name + " is not a number");
+  return *d;
 }
 
 SolveResult runSolver(Solver& solver, const Problem& problem, const Deadline& deadline) {

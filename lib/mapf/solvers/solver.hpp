@@ -11,6 +11,7 @@
 
 #include <mapf/model/plan.hpp>
 #include <mapf/model/problem.hpp>
+#include <mapf/solvers/param_domain.hpp>
 #include <mapf/util/deadline.hpp>
 
 namespace mapf {
@@ -54,11 +55,13 @@ inline SolveResult refusal(std::string message) {
   return r;
 }
 
-/// A named parameter a solver declares: name, default, a one-line description.
+/// A named parameter a solver declares: name, default, a one-line description and the values
+/// it accepts.
 struct ParamSpec {
   std::string name;          ///< as in --param NAME=VALUE
   std::string defaultValue;  ///< as text ("on", "2")
   std::string description;   ///< one line
+  std::string accepts;       ///< the values it takes, in words ("on or off", "cg, dg or wdg")
 };
 
 /// A MAPF solver. Make one by name (mapf::makeSolver) or call mapf::solve.
@@ -76,17 +79,20 @@ class Solver {
 
   /// The parameters it declares, with their defaults.
   const std::vector<ParamSpec>& params() const { return specs_; }
-  /// Sets a declared parameter; throws std::invalid_argument for unknown names or values.
+  /// Sets a declared parameter; throws std::invalid_argument for an unknown name or a value
+  /// the parameter does not accept (the message names both and what it accepts).
   void setParam(const std::string& name, const std::string& value);
   /// A parameter's current value as text; throws std::invalid_argument for unknown names.
   std::string param(const std::string& name) const;
 
  protected:
-  /// Declares a parameter (in the constructor of a solver).
-  void declareParam(std::string name, std::string defaultValue, std::string description);
-  /// A parameter read as on/off.
+  /// Declares a parameter (in the constructor of a solver) with the values it accepts; its
+  /// default must be one of them.
+  void declareParam(std::string name, std::string defaultValue, ParamDomain accepts,
+                    std::string description);
+  /// A parameter read as on/off (declared with ParamDomain::onOff, or oneOf with orOnOff).
   bool boolParam(const std::string& name) const;
-  /// A parameter read as a number.
+  /// A parameter read as a number (declared with ParamDomain::integer or real).
   double doubleParam(const std::string& name) const;
 
   /// Keeps a run's search state (`search`, returned) until the solver solves again or is
@@ -103,6 +109,7 @@ class Solver {
 
  private:
   std::vector<ParamSpec> specs_;
+  std::map<std::string, ParamDomain> domains_;
   std::map<std::string, std::string> values_;
   std::shared_ptr<void> kept_;  // the last run's search state (keep)
 };

@@ -1,13 +1,16 @@
 #pragma once
 // Errors in user input: they always name the file and the line, so the tool can print
-// "FILE:LINE: what is wrong" and exit with code 2.
+// "FILE:LINE: what is wrong" and exit with code 2. The message is one line whatever it
+// echoes: control characters in the file name or the text are escaped (oneLine).
 #include <stdexcept>
 #include <string>
+
+#include <mapf/io/text_util.hpp>
 
 namespace mapf {
 
 /// Malformed or inconsistent input; what() is "FILE:LINE: what is wrong" ("FILE: ..." when
-/// no line applies), on one line.
+/// no line applies), on one line (control characters escaped as \n, \xHH, ...).
 class InputError : public std::runtime_error {
  public:
   /// An error at `line` of `file` (0: the whole file).
@@ -19,27 +22,8 @@ class InputError : public std::runtime_error {
 
  private:
   static std::string format(const std::string& file, int line, const std::string& what) {
-    return (line > 0 ? file + ":" + std::to_string(line) + ": " : file + ": ") + oneLine(what);
-  }
-  /// `what` with line breaks and other control characters written as escapes (a line break
-  /// as \n, ESC as \x1b): messages quote the input, which may hold them, and stay one line.
-  static std::string oneLine(const std::string& what) {
-    std::string out;
-    for (const char c : what) {
-      const auto u = static_cast<unsigned char>(c);
-      if (c == '\n') {
-        out += "\\n";
-      } else if (c == '\r') {
-        out += "\\r";
-      } else if ((u < 0x20 && c != '\t') || u == 0x7f) {
-        out += "\\x";
-        out += "0123456789abcdef"[u >> 4];
-        out += "0123456789abcdef"[u & 15];
-      } else {
-        out += c;
-      }
-    }
-    return out;
+    const std::string where = oneLine(file) + (line > 0 ? ":" + std::to_string(line) : "");
+    return where + ": " + oneLine(what);
   }
   std::string file_;
   int line_;

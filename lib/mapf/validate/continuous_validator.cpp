@@ -106,14 +106,22 @@ class PathChecker {
   }
 
   // The disc swept along a -> b (a == b: the disc resting at a) against the blocked cells.
+  // The cells scanned are those the swept disc's box reaches, but at most one ring of
+  // outside cells around the map: the swept disc is convex and its segment lies on the map,
+  // so if it overlaps an outside cell farther out it overlaps one of that ring too (this
+  // also keeps a huge radius from overflowing the cell coordinates or scanning for ever).
   void checkSweep(const Waypoint& a, const Waypoint& b, double r) {
     const GridMap& map = problem_.grid->map();
     const Point& p = problem_.g().position(a.v);
     const Point& q = problem_.g().position(b.v);
-    const int x0 = static_cast<int>(std::floor(std::min(p.x, q.x) - r - 0.5));
-    const int x1 = static_cast<int>(std::ceil(std::max(p.x, q.x) + r + 0.5));
-    const int y0 = static_cast<int>(std::floor(std::min(p.y, q.y) - r - 0.5));
-    const int y1 = static_cast<int>(std::ceil(std::max(p.y, q.y) + r + 0.5));
+    const auto cell = [](double c, double lo, double hi) {
+      return static_cast<int>(std::clamp(c, lo, hi));
+    };
+    const double w = map.width(), h = map.height();
+    const int x0 = cell(std::floor(std::min(p.x, q.x) - r - 0.5), -1, w);
+    const int x1 = cell(std::ceil(std::max(p.x, q.x) + r + 0.5), -1, w);
+    const int y0 = cell(std::floor(std::min(p.y, q.y) - r - 0.5), -1, h);
+    const int y1 = cell(std::ceil(std::max(p.y, q.y) + r + 0.5), -1, h);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         if (!map.blocked(x, y)) continue;  // cells outside the map count as blocked

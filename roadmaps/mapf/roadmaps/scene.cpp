@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -74,10 +75,22 @@ class Reader {
                   std::to_string(c.size()));
     return Point{c[0], c[1], dimension == 3 ? c[2] : 0.0};
   }
-  /// Fails on a key of the map `v` that is not in `allowed`.
+  /// Fails on a key given twice in the map `v` (YAML parsers keep either one).
+  void uniqueKeys(const YAML::Node& v, const std::string& what) const {
+    std::map<std::string, int> seen;  // key -> line
+    for (const auto& kv : v) {
+      const YAML::Mark m = kv.first.Mark();
+      const auto [it, first] = seen.emplace(kv.first.Scalar(), m.line + 1);
+      if (!first)
+        fail(kv.first, what + ": key '" + kv.first.Scalar() + "' is given twice (also on line " +
+                           std::to_string(it->second) + ")");
+    }
+  }
+  /// Fails on a key of the map `v` that is not in `allowed`, or given twice.
   void onlyKeys(const YAML::Node& v, const std::set<std::string>& allowed,
                 const std::string& what) const {
     if (!v.IsMap()) fail(v, what + " must be a map (key: value)");
+    uniqueKeys(v, what);
     for (const auto& kv : v) {
       const std::string key = kv.first.Scalar();
       if (!allowed.count(key)) {
@@ -135,6 +148,7 @@ Vec3 centroid(const std::vector<Vec3>& pts) {
 SceneObstacle readObstacle(const Reader& r, const YAML::Node& v, int dim, const std::string& baseDir,
                            const std::string& what) {
   if (!v.IsMap()) r.fail(v, what + " must be a map (key: value)");
+  r.uniqueKeys(v, what);
   const std::string type = r.string(r.required(v, "type", what), what + ": type");
   const int line = v.Mark().line + 1;
   try {

@@ -1,0 +1,97 @@
+// Agents far larger than the map (a radius of 1e308, a box of 1e200): the cell arithmetic
+// of the conflict table and the validators stays within int and within the map, so they
+// answer at once, and correctly: such an agent overlaps the map's border everywhere.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include <mapf/api/validate.hpp>
+#include <mapf/model/problem.hpp>
+#include <mapf/search/footprint_table.hpp>
+#include "scratch_path.hpp"
+#include "tool_runner.hpp"
+
+using namespace mapf;
+using mapf::testing::runTool;
+
+namespace {
+
+// Two agents on an empty 8 x 8 grid, resting at opposite corners.
+Problem corners(double radius) {
+  auto grid = std::make_shared<const Grid>(GridMap(8, 8), 4);
+  std::vector<Agent> agents(2);
+  agents[0].start = agents[0].goal = grid->vertexAt(0, 0);
+  agents[1].start = agents[1].goal = grid->vertexAt(7, 7);
+  for (Agent& a : agents) a.radius = radius;
+  return makeGridProblem(grid, agents, Rules{});
+}
+
+}  // namespace
+
+TEST(HugeAgents, TheConflictTableBoundsItsReachByTheMap) {
+  // Before, the reach (2e200 cells) was converted to int: undefined, and in practice a
+  // negative table size.
+  const Problem p = corners(1e200);
+  const FootprintTable table(p, std::make_unique<DiscFootprints>(p));
+  const VertexId a = p.agents[0].start, b = p.agents[1].start;
+  EXPECT_TRUE(table.restingOverlap(table.footprintOf(0), a, table.footprintOf(1), b));
+  EXPECT_TRUE(table.collide(table.footprintOf(0), {a, a}, table.footprintOf(1), {b, b}));
+}
+
+TEST(HugeAgents, TheContinuousValidatorScansOnlyTheMapAndItsBorder) {
+  for (const double radius : {1e9, 1e308}) {
+    const Problem p = corners(radius);
+    Plan plan;
+    plan.paths = {{{0, p.agents[0].start}}, {{0, p.agents[1].start}}};
+    const ValidationReport r = validate(p, plan);
+    EXPECT_FALSE(r.valid) << radius;
+    bool border = false;
+    for (const std::string& e : r.errors) {
+      EXPECT_EQ(e.find("-2147483648"), std::string::npos) << e;
+      border = border || e.find("overlaps blocked cell (-1, ") != std::string::npos;
+    }
+    EXPECT_TRUE(border) << radius << ": " << (r.errors.empty() ? "" : r.errors[0]);
+  }
+}
+
+TEST(HugeAgents, ValidateRefusesShapesLargerThanTheMapAtOnce) {
+  // A plan found for points, checked for agents that cover the whole map: box:1e155x1e155
+  // used to be "valid: yes" (its cells were never scanned), box:1e9x1e9 and a radius of 1e9
+  // scanned (2e9)^2 cells. Each overlaps the map's border: exit 1, with the reason.
+  const std::string map = "data/maps/empty-8-8.map", scen = "data/scen/empty-8-8-random-1.scen";
+  const std::string plan = mapf::testing::scratchPath("huge_plan.json");
+  ASSERT_EQ(runTool("solve -m " + map + " -a " + scen + " -k 2 -o " + plan, "huge_solve").exitCode, 0);
+  for (const std::string agents :
+       {"--shape box:1e9x1e9", "--shape box:1e155x1e155", "--shape box:1e200x1e200",
+        "--shape box:1e308x1e308", "--shape disc:1e300", "--shape 'polygon:0,0;1e9,0;0,1e9'",
+        "--radius 1e9", "--radius 1e308"}) {
+    const auto r = runTool("validate -m " + map + " -a " + scen + " -k 2 --plan " + plan + " " +
+                               agents,
+                           "huge_validate");
+    EXPECT_EQ(r.exitCode, 1) << agents << "\n" << r.out << r.err;
+    EXPECT_NE(r.out.find("valid: no"), std::string::npos) << agents << "\n" << r.out;
+    EXPECT_EQ(r.out.find("-2147483648"), std::string::npos) << agents << "\n" << r.out;
+  }
+  // Sizes that are no number a disc can have are bad input, as for --shape disc:inf.
+  for (const std::string agents : {"--radius inf", "--shape disc:inf"}) {
+    const auto r = runTool("validate -m " + map + " -a " + scen + " -k 2 --plan " + plan + " " +
+                               agents,
+                           "huge_inf");
+    EXPECT_EQ(r.exitCode, 2) << agents << "\n" << r.out << r.err;
+  }
+}
+
+TEST(HugeAgents, SolversProveHugeBoxesInfeasible) {
+  // ccbs used to refuse box:1e155x1e155 (its bounding radius overflowed to inf) while cbs and
+  // pp proved it infeasible; the radius is now computed without overflow.
+  for (const std::string solver : {"cbs", "pp", "ccbs"})
+    for (const std::string shape : {"box:1e155x1e155", "box:1e308x1e308"}) {
+      const auto r = runTool("solve -m data/maps/empty-8-8.map -a data/scen/empty-8-8-random-1.scen"
+                             " -k 2 -t 5 --stats-json -s " + solver + " --shape " + shape,
+                             "huge_solve_box");
+      EXPECT_EQ(r.exitCode, 1) << solver << " " << shape << r.err;
+      EXPECT_NE(r.out.find("\"status\": \"infeasible\""), std::string::npos)
+          << solver << " " << shape << ": " << r.out;
+    }
+}
