@@ -54,8 +54,8 @@ TEST(SolversPrioritized, RegisteredWithOrderParameter) {
     }
   }
   EXPECT_TRUE(solvedOnce);
-  pp->setParam("order", "backwards");
-  EXPECT_THROW(pp->solve(p, Deadline::in(5)), std::invalid_argument);
+  EXPECT_THROW(pp->setParam("order", "backwards"), std::invalid_argument);  // refused when set
+  EXPECT_EQ(pp->param("order"), "random");
 }
 
 TEST(SolversPrioritized, UnreachableTargetIsInfeasible) {
