@@ -82,16 +82,18 @@ TEST(HugeAgents, ValidateRefusesShapesLargerThanTheMapAtOnce) {
   }
 }
 
-TEST(HugeAgents, SolversProveHugeBoxesInfeasible) {
+TEST(HugeAgents, SolversProveHugeAgentsInfeasible) {
   // ccbs used to refuse box:1e155x1e155 (its bounding radius overflowed to inf) while cbs and
-  // pp proved it infeasible; the radius is now computed without overflow.
+  // pp proved it infeasible; the radius is now computed without overflow. (The sanitizer
+  // build of the tests also checks that no cell arithmetic overflows on the way.)
   for (const std::string solver : {"cbs", "pp", "ccbs"})
-    for (const std::string shape : {"box:1e155x1e155", "box:1e308x1e308"}) {
+    for (const std::string agents :
+         {"--shape box:1e155x1e155", "--shape box:1e308x1e308", "--radius 1e308"}) {
       const auto r = runTool("solve -m data/maps/empty-8-8.map -a data/scen/empty-8-8-random-1.scen"
-                             " -k 2 -t 5 --stats-json -s " + solver + " --shape " + shape,
+                             " -k 2 -t 5 --stats-json -s " + solver + " " + agents,
                              "huge_solve_box");
-      EXPECT_EQ(r.exitCode, 1) << solver << " " << shape << r.err;
+      EXPECT_EQ(r.exitCode, 1) << solver << " " << agents << r.err;
       EXPECT_NE(r.out.find("\"status\": \"infeasible\""), std::string::npos)
-          << solver << " " << shape << ": " << r.out;
+          << solver << " " << agents << ": " << r.out;
     }
 }
