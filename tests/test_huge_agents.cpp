@@ -63,9 +63,8 @@ TEST(HugeAgents, ValidateRefusesShapesLargerThanTheMapAtOnce) {
   const std::string plan = mapf::testing::scratchPath("huge_plan.json");
   ASSERT_EQ(runTool("solve -m " + map + " -a " + scen + " -k 2 -o " + plan, "huge_solve").exitCode, 0);
   for (const std::string agents :
-       {"--shape box:1e9x1e9", "--shape box:1e155x1e155", "--shape box:1e200x1e200",
-        "--shape box:1e308x1e308", "--shape disc:1e300", "--shape 'polygon:0,0;1e9,0;0,1e9'",
-        "--radius 1e9", "--radius 1e308"}) {
+       {"--shape box:1e9x1e9", "--shape box:1e50x1e50", "--shape disc:1e50",
+        "--shape 'polygon:0,0;1e9,0;0,1e9'", "--radius 1e9", "--radius 1e308"}) {
     const auto r = runTool("validate -m " + map + " -a " + scen + " -k 2 --plan " + plan + " " +
                                agents,
                            "huge_validate");
@@ -73,8 +72,12 @@ TEST(HugeAgents, ValidateRefusesShapesLargerThanTheMapAtOnce) {
     EXPECT_NE(r.out.find("valid: no"), std::string::npos) << agents << "\n" << r.out;
     EXPECT_EQ(r.out.find("-2147483648"), std::string::npos) << agents << "\n" << r.out;
   }
-  // Sizes that are no number a disc can have are bad input, as for --shape disc:inf.
-  for (const std::string agents : {"--radius inf", "--shape disc:inf"}) {
+  // Sizes that are no number a disc can have are bad input, as for --shape disc:inf, and so
+  // are shapes beyond 1e50, where the geometry's products of four lengths overflow (boxes of
+  // 1e155 on a roadmap were "solved" and "valid" while covering each other).
+  for (const std::string agents : {"--radius inf", "--shape disc:inf", "--shape box:1e155x1e155",
+                                   "--shape box:1e200x1e200", "--shape disc:1e300",
+                                   "--shape 'polygon:0,0;1e51,0;0,1'"}) {
     const auto r = runTool("validate -m " + map + " -a " + scen + " -k 2 --plan " + plan + " " +
                                agents,
                            "huge_inf");
@@ -83,12 +86,11 @@ TEST(HugeAgents, ValidateRefusesShapesLargerThanTheMapAtOnce) {
 }
 
 TEST(HugeAgents, SolversProveHugeAgentsInfeasible) {
-  // ccbs used to refuse box:1e155x1e155 (its bounding radius overflowed to inf) while cbs and
-  // pp proved it infeasible; the radius is now computed without overflow. (The sanitizer
-  // build of the tests also checks that no cell arithmetic overflows on the way.)
+  // A box of 1e50 fits nowhere; ccbs used to refuse such boxes (their bounding radius
+  // overflowed to inf) while cbs and pp proved them infeasible. (The sanitizer build of the
+  // tests also checks that no cell arithmetic overflows on the way.)
   for (const std::string solver : {"cbs", "pp", "ccbs"})
-    for (const std::string agents :
-         {"--shape box:1e155x1e155", "--shape box:1e308x1e308", "--radius 1e308"}) {
+    for (const std::string agents : {"--shape box:1e50x1e50", "--radius 1e308"}) {
       const auto r = runTool("solve -m data/maps/empty-8-8.map -a data/scen/empty-8-8-random-1.scen"
                              " -k 2 -t 5 --stats-json -s " + solver + " " + agents,
                              "huge_solve_box");
@@ -96,4 +98,16 @@ TEST(HugeAgents, SolversProveHugeAgentsInfeasible) {
       EXPECT_NE(r.out.find("\"status\": \"infeasible\""), std::string::npos)
           << solver << " " << agents << ": " << r.out;
     }
+  // On roadmaps the largest shapes cover each other at their sources (3D boxes of 1e80 were
+  // "solved" before shapes were bounded).
+  const std::string lattice = "--roadmap data/roadmaps/lattice.graphml --tasks data/roadmaps/lattice_tasks.xml";
+  const std::string cross3d = "--instance tests/data/shapes/sphere3d.json";
+  for (const std::string& problem :
+       {lattice + " --shape box:1e50x1e50", lattice + " --shape 'polygon:0,0;1e50,0;0,1e50'",
+        cross3d + " --shape box:1e50x1e50x1e50@0.3", cross3d + " --shape capsule:1e50x1e50",
+        cross3d + " --shape 'mesh:0,0,0;1e50,0,0;0,1e50,0;0,0,1e50'"}) {
+    const auto r = runTool("solve " + problem + " -s ccbs -t 5 --stats-json", "huge_roadmap");
+    EXPECT_EQ(r.exitCode, 1) << problem << r.out << r.err;
+    EXPECT_NE(r.out.find("\"status\": \"infeasible\""), std::string::npos) << problem << r.out;
+  }
 }

@@ -6,6 +6,7 @@
 
 #include <mapf/io/ccbs_xml.hpp>
 #include <mapf/io/movingai.hpp>
+#include <mapf/io/shape_spec.hpp>
 #include <mapf/io/text_util.hpp>
 #include <mapf/roadmaps/scene.hpp>
 #include <mapf/util/input_error.hpp>
@@ -59,4 +60,12 @@ TEST(IoBadInput, MessagesStayOnOneLine) {
   } catch (const InputError& err) {
     EXPECT_EQ(std::string(err.what()).find('\x01'), std::string::npos) << err.what();
   }
+}
+
+TEST(IoBadInput, ShapesAreBoundedWhereTheGeometryStaysExact) {
+  EXPECT_NO_THROW(parseShapeSpecText("box:1e50x1e50x1e50"));
+  EXPECT_NEAR(parseShapeSpecText("box:1e50x1e50").boundingRadius, 7.0710678118654757e49, 1e35);
+  for (const std::string bad : {"box:1e51x1", "disc:1e300", "capsule:1x2e50", "sphere:1e308",
+                                "polygon:0,0;1e51,0;0,1", "mesh:0,0,0;1,0,0;0,1,0;0,0,-1e60"})
+    EXPECT_THROW(parseShapeSpecText(bad), ShapeSpecError) << bad;
 }

@@ -15,9 +15,18 @@ using P3 = std::array<double, 3>;
 
 std::string num(double v) { return json::formatNumber(v); }
 
+// Sizes and coordinates beyond kMaxShapeLength are refused: the exact geometry multiplies up
+// to four lengths, and the products must stay within the range of double (about 1e308).
+void requireWithinReach(double v, const std::string& what) {
+  if (std::fabs(v) > kMaxShapeLength)
+    throw ShapeSpecError(what + " " + num(v) + " is too large: shapes reach at most " +
+                         num(kMaxShapeLength) + " from the agent");
+}
+
 void requirePositive(double v, const std::string& what) {
   if (!(std::isfinite(v) && v > 0))
     throw ShapeSpecError(what + " must be a positive number, not " + num(v));
+  requireWithinReach(v, what);
 }
 
 void requireFinite(double v, const std::string& what) {
@@ -45,6 +54,7 @@ std::vector<P3> toPoints(const std::vector<std::vector<double>>& pts, size_t dim
     double sum = 0;
     for (double c : pts[i]) {
       requireFinite(c, "a " + type + " point");
+      requireWithinReach(c, "a " + type + " point's coordinate");
       sum += c;
     }
     // geometry's Shape checks the sum (which overflows for coordinates near the largest double)
@@ -172,6 +182,7 @@ ShapeSpec shapeSpec(const std::string& type, const ShapeParams& p) {
     const double r = need(p.radius, "radius"), l = need(p.length, "length");
     requirePositive(r, "capsule radius");
     if (!(std::isfinite(l) && l >= 0)) throw ShapeSpecError("capsule length must be a number >= 0");
+    requireWithinReach(l, "capsule length");
     s.dimension = 3;
     s.boundingRadius = r + l / 2;
     s.text = "capsule:" + num(r) + "x" + num(l);
@@ -197,9 +208,6 @@ ShapeSpec shapeSpec(const std::string& type, const ShapeParams& p) {
     throw ShapeSpecError("unknown shape type \"" + type +
                          "\" (disc, box, polygon, sphere, capsule, mesh)");
   }
-  if (!std::isfinite(s.boundingRadius))
-    throw ShapeSpecError("the " + type + " is too large: its farthest point from the agent's "
-                         "reference point is beyond the largest number");
   return s;
 }
 

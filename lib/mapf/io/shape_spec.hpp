@@ -22,6 +22,11 @@
 
 namespace mapf {
 
+/// The largest size, radius, length or point coordinate of a shape: the exact geometry
+/// multiplies up to four lengths (a squared cross product), whose products must stay within
+/// the range of double (1e308; 3D boxes of 1e80 already gave wrong answers).
+constexpr double kMaxShapeLength = 1e50;
+
 /// A shape description that is not valid; the message says what is wrong.
 struct ShapeSpecError : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
@@ -49,8 +54,9 @@ struct ShapeSpec {
   std::string text;
 };
 
-/// Checks a description (positive sizes, finite numbers, a strictly convex simple polygon, a
-/// mesh with volume, no member the type does not take); throws ShapeSpecError.
+/// Checks a description (positive sizes, finite numbers up to kMaxShapeLength, a strictly
+/// convex simple polygon, a mesh with volume, no member the type does not take); throws
+/// ShapeSpecError.
 ShapeSpec shapeSpec(const std::string& type, const ShapeParams& params);
 
 /// The compact form, e.g. "box:0.8x0.5@0.3"; throws ShapeSpecError naming the text.
