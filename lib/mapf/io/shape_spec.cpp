@@ -15,9 +15,18 @@ using P3 = std::array<double, 3>;
 
 std::string num(double v) { return json::formatNumber(v); }
 
+// Sizes and coordinates beyond kMaxShapeLength are refused: the exact geometry multiplies up
+// to four lengths, and the products must stay within the range of double (about 1e308).
+void requireWithinReach(double v, const std::string& what) {
+  if (std::fabs(v) > kMaxShapeLength)
+    throw ShapeSpecError(what + " " + num(v) + " is too large: shapes reach at most " +
+                         num(kMaxShapeLength) + " from the agent");
+}
+
 void requirePositive(double v, const std::string& what) {
   if (!(std::isfinite(v) && v > 0))
     throw ShapeSpecError(what + " must be a positive number, not " + num(v));
+  requireWithinReach(v, what);
 }
 
 void requireFinite(double v, const std::string& what) {
@@ -28,7 +37,7 @@ void rejectExtra(const std::string& type, bool present, const char* member) {
   if (present) throw ShapeSpecError("a " + type + " shape has no \"" + member + "\"");
 }
 
-double norm(const P3& p) { return std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]); }
+double norm(const P3& p) { return std::hypot(p[0], p[1], p[2]); }  // no overflow of the squares
 P3 sub(const P3& a, const P3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 P3 cross(const P3& a, const P3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
@@ -45,6 +54,7 @@ std::vector<P3> toPoints(const std::vector<std::vector<double>>& pts, size_t dim
     double sum = 0;
     for (double c : pts[i]) {
       requireFinite(c, "a " + type + " point");
+      requireWithinReach(c, "a " + type + " point's coordinate");
       sum += c;
     }
     // geometry's Shape checks the sum (which overflows for coordinates near the largest double)
@@ -153,18 +163,18 @@ ShapeSpec shapeSpec(const std::string& type, const ShapeParams& p) {
     if (p.size.size() != 2 && p.size.size() != 3)
       throw ShapeSpecError("a box shape needs \"size\": [w, h] or [w, h, d]");
     const char* names[] = {"box width", "box height", "box depth"};
-    double squares = 0;
+    P3 corner{0, 0, 0};
     s.text = "box:";
     for (size_t k = 0; k < p.size.size(); ++k) {
       requirePositive(p.size[k], names[k]);
-      squares += p.size[k] * p.size[k] / 4;
+      corner[k] = p.size[k] / 2;
       s.text += (k ? "x" : "") + num(p.size[k]);
     }
     const double yaw = p.yaw.value_or(0);
     requireFinite(yaw, "box yaw");
     if (yaw != 0) s.text += "@" + num(yaw);
     s.dimension = static_cast<int>(p.size.size());
-    s.boundingRadius = std::sqrt(squares);  // a corner (the yaw does not change it)
+    s.boundingRadius = norm(corner);  // a corner (the yaw does not change it)
   } else if (type == "capsule") {
     rejectExtra(type, p.yaw.has_value(), "yaw");
     rejectExtra(type, !p.size.empty(), "size");
@@ -172,6 +182,7 @@ ShapeSpec shapeSpec(const std::string& type, const ShapeParams& p) {
     const double r = need(p.radius, "radius"), l = need(p.length, "length");
     requirePositive(r, "capsule radius");
     if (!(std::isfinite(l) && l >= 0)) throw ShapeSpecError("capsule length must be a number >= 0");
+    requireWithinReach(l, "capsule length");
     s.dimension = 3;
     s.boundingRadius = r + l / 2;
     s.text = "capsule:" + num(r) + "x" + num(l);
