@@ -72,10 +72,11 @@ TEST(IoShapeSpec, MalformedTextSaysWhatIsWrong) {
       {"mesh:0,0,0;1,0,0;0,1,0", "at least 4 points"},
       {"mesh:0,0,0;1,0,0;0,1,0;1,1,0", "coplanar"},
       // Found by fuzzing: flat to rounding, which an exact test on the coordinates took for a
-      // volume and geometry's hull for flat; and points whose coordinate sums overflow.
+      // volume and geometry's hull for flat; and points whose coordinate sums overflow (now
+      // refused sooner: coordinates beyond kMaxShapeLength are too large for the geometry).
       {"mesh:0,0,0;0,0,0;1,1,0;0,0,0;0.2,0x2,0.2", "coplanar"},
-      {"mesh:1e308,0,0;0,1e308,0;0,0,1e308;-1e308,-1e308,-1e308", "must be a finite number"},
-      {"polygon:1e308,1e308;-1e308,1e308;0,-1e308", "must be a finite number"},
+      {"mesh:1e308,0,0;0,1e308,0;0,0,1e308;-1e308,-1e308,-1e308", "is too large"},
+      {"polygon:1e308,1e308;-1e308,1e308;0,-1e308", "is too large"},
       {"cube:1", "unknown shape type \"cube\""},
   };
   for (const auto& [text, fragment] : cases) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <sys/wait.h>
 
 #include "scratch_path.hpp"
@@ -141,22 +142,24 @@ TEST(ToolBadInput, EchoedInputWithNewlinesStaysOnOneLine) {
   EXPECT_NE(r.err.find("no such\\nmap.map: "), std::string::npos) << r.err;
 }
 
-TEST(ToolBadInput, ValidateReadsTheSceneOnce) {
-  // A scene given through a pipe can be read only once: validate used to read it a second
-  // time for the obstacle check and then found it empty.
+TEST(ToolBadInput, SolveAndValidateReadTheSceneOnce) {
+  // A scene given through a pipe can be read only once: solve and validate used to read it a
+  // second time for the obstacle check and then found it empty.
   const std::string scene = "data/scenes/warehouse.yaml";
   const std::string roadmap = scratch("once.graphml"), plan = scratch("once_plan.json");
   ASSERT_EQ(runTool("roadmap build " + scene + " --seed 1 -o " + roadmap, "once_rm").exitCode, 0);
-  ASSERT_EQ(runTool("solve --scene " + scene + " --roadmap " + roadmap + " -s ccbs -o " + plan,
-                    "once_solve")
-                .exitCode,
-            0);
   const std::string out = scratch("once.out"), err = scratch("once.err");
-  const std::string cmd = std::string("cd ") + MAPF_SOURCE_DIR + " && cat " + scene + " | " +
-                          MAPF_BINARY + " validate --scene /dev/stdin --roadmap " + roadmap +
-                          " --plan " + plan + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  EXPECT_EQ(WEXITSTATUS(status), 0) << mapf::testing::readWholeFile(out)
-                                    << mapf::testing::readWholeFile(err);
-  EXPECT_NE(mapf::testing::readWholeFile(out).find("valid: yes"), std::string::npos);
+  const auto piped = [&](const std::string& args) {
+    const std::string cmd = std::string("cd ") + MAPF_SOURCE_DIR + " && cat " + scene + " | " +
+                            MAPF_BINARY + " " + args + " >" + out + " 2>" + err;
+    const int status = std::system(cmd.c_str());
+    return std::make_pair(WEXITSTATUS(status), mapf::testing::readWholeFile(out) +
+                                                   mapf::testing::readWholeFile(err));
+  };
+  const auto solved =
+      piped("solve --scene /dev/stdin --roadmap " + roadmap + " -s ccbs -o " + plan);
+  EXPECT_EQ(solved.first, 0) << solved.second;
+  const auto checked = piped("validate --scene /dev/stdin --roadmap " + roadmap + " --plan " + plan);
+  EXPECT_EQ(checked.first, 0) << checked.second;
+  EXPECT_NE(checked.second.find("valid: yes"), std::string::npos) << checked.second;
 }

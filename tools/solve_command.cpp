@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "cli.hpp"
 #include "commands.hpp"
@@ -132,11 +133,11 @@ void writeOutputs(const Args& args, const Problem& problem, const SolveResult& r
 
 // Every solved plan is checked by the independent validator, with the scene's obstacles
 // when there is a scene, before it is written or reported as solved.
-void confirmPlan(const Args& args, const Problem& problem, SolveResult& result) {
+void confirmPlan(const std::optional<roadmaps::Scene>& scene, const Problem& problem,
+                 SolveResult& result) {
   if (result.status != SolveStatus::Solved) return;
   ValidationReport report = validate(problem, result.plan);
-  if (const auto scene = sceneOption(args))
-    roadmaps::appendObstacleContacts(report, *scene, problem, result.plan);
+  if (scene) roadmaps::appendObstacleContacts(report, *scene, problem, result.plan);
   confirmWithValidator(result, report);
 }
 
@@ -220,11 +221,12 @@ int runSolve(int argc, char** argv, int first) {
   }
   if (args.has("--ccbs-log")) checkOutputPath(*args.get("--ccbs-log"));
 
-  const Problem problem = loadProblem(args);
+  std::optional<roadmaps::Scene> scene;  // read once: it may come through a pipe
+  const Problem problem = loadProblem(args, SceneWithoutRoadmap::BuildOne, &scene);
   const Deadline deadline = Deadline::in(timeLimit).withMemoryLimit(memoryLimit);
   SolveResult result = runSolver(*solver, problem, deadline);
   keepUntilExit(solver);  // its search is freed by the operating system, after the output
-  confirmPlan(args, problem, result);
+  confirmPlan(scene, problem, result);
 
   if (result.status == SolveStatus::Solved) writeOutputs(args, problem, result, solverName);
   if (args.has("--stats-json")) {
