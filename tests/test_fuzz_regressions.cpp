@@ -60,17 +60,24 @@ int replay(const std::string& folder, const mapf::fuzz::Target& target) {
   return n;
 }
 
+/// The targets with reproducers or hand-made seeds: only they get a replay test, so that no
+/// test is there that has nothing to check.
+std::vector<mapf::fuzz::Target> targetsWithFiles() {
+  std::vector<mapf::fuzz::Target> out;
+  for (const mapf::fuzz::Target& t : mapf::fuzz::kTargets)
+    if (!filesIn(kFuzzDir / "regressions" / t.name).empty() ||
+        !filesIn(kFuzzDir / "seeds" / t.name).empty())
+      out.push_back(t);
+  return out;
+}
+
 class FuzzTarget : public ::testing::TestWithParam<mapf::fuzz::Target> {};
 
-TEST_P(FuzzTarget, ReadsEveryReproducerCleanly) {
-  if (replay("regressions", GetParam()) == 0) GTEST_SKIP() << "no reproducers for this target";
+TEST_P(FuzzTarget, ReadsEveryReproducerAndSeedCleanly) {
+  EXPECT_GT(replay("regressions", GetParam()) + replay("seeds", GetParam()), 0);
 }
 
-TEST_P(FuzzTarget, ReadsItsSeedsCleanly) {
-  if (replay("seeds", GetParam()) == 0) GTEST_SKIP() << "no hand-made seeds for this target";
-}
-
-INSTANTIATE_TEST_SUITE_P(, FuzzTarget, ::testing::ValuesIn(mapf::fuzz::kTargets),
+INSTANTIATE_TEST_SUITE_P(, FuzzTarget, ::testing::ValuesIn(targetsWithFiles()),
                          [](const ::testing::TestParamInfo<mapf::fuzz::Target>& info) {
                            return std::string(info.param.name);
                          });
