@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -134,6 +135,18 @@ TEST(GeometryConflictTable, CachedOnDiskAndReused) {
   ASSERT_TRUE(third);
   EXPECT_FALSE(third->loadedFromCache());
   EXPECT_EQ(third->numPairs(), first->numPairs());
+  // A damaged count of partners (found reviewing the readers for tests/fuzz) made the
+  // reader allocate terabytes; the file is rebuilt instead.
+  {
+    std::fstream f(first->cacheFile(), std::ios::in | std::ios::out | std::ios::binary);
+    const std::int64_t huge = std::int64_t(1) << 60;
+    f.seekp(8 + 8 + 2 * 8);  // magic, key, numVertices, numEdges, then numPartners
+    f.write(reinterpret_cast<const char*>(&huge), sizeof huge);
+  }
+  const auto fourth = ConflictTable::loadOrBuild(g, shapes, options);
+  ASSERT_TRUE(fourth);
+  EXPECT_FALSE(fourth->loadedFromCache());
+  EXPECT_EQ(fourth->numPairs(), first->numPairs());
   // Caching off: always built.
   options.useCache = false;
   EXPECT_FALSE(ConflictTable::loadOrBuild(g, shapes, options)->loadedFromCache());

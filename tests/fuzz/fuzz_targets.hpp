@@ -21,6 +21,7 @@ void ccbsLog(const std::string& data);       // io/ccbs_xml: logs, on a grid and
 void scene(const std::string& data);         // roadmaps/scene: scene YAML
 void objMesh(const std::string& data);       // roadmaps/scene: .obj mesh of a scene obstacle
 void shapeSpec(const std::string& data);     // io/shape_spec: compact and JSON shape descriptions
+void benchCsv(const std::string& data);      // tools/bench_csv: `mapf bench` result CSV
 
 struct Target {
   const char* name;  ///< the executable is fuzz_<name>; seeds/<name>/, regressions/<name>/
@@ -32,7 +33,7 @@ inline constexpr Target kTargets[] = {
     {"plan_json", planJson},       {"plan_text", planText},         {"graphml", graphMl},
     {"ccbs_map", ccbsMap},         {"ccbs_task", ccbsTask},         {"ccbs_config", ccbsConfig},
     {"ccbs_log", ccbsLog},         {"scene", scene},                {"obj", objMesh},
-    {"shape_spec", shapeSpec},
+    {"shape_spec", shapeSpec},     {"bench_csv", benchCsv},
 };
 
 /// The target of that name, or nullptr.

@@ -13,7 +13,7 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 here=$src/tests/fuzz
 build=${MAPF_FUZZ_BUILD:-$src/build-fuzz}
 all=(movingai_map movingai_scen instance plan_json plan_text graphml
-     ccbs_map ccbs_task ccbs_config ccbs_log scene obj shape_spec)
+     ccbs_map ccbs_task ccbs_config ccbs_log scene obj shape_spec bench_csv)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 
@@ -47,6 +47,7 @@ dicts() {
     movingai_*) echo movingai.dict ;;
     scene | obj) echo "$1.dict" ;;
     shape_spec) echo shape_spec.dict json.dict ;;
+    bench_csv) echo bench_csv.dict ;;
   esac
 }
 

@@ -244,6 +244,14 @@ bool ConflictTable::load(const std::string& path) {
   if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0 || key != key_ ||
       header[0] != numVertices_ || header[1] != numEdges() || header[2] < 0)
     return false;
+  // The file must hold what its header counts, before that much is allocated (a damaged
+  // count asked for terabytes).
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const std::uintmax_t fixed = sizeof magic + sizeof key + sizeof header +
+                               (static_cast<std::uintmax_t>(numElements()) + 1) * sizeof(std::int64_t);
+  if (ec || size < fixed || static_cast<std::uintmax_t>(header[2]) != (size - fixed) / sizeof(ElementId))
+    return false;
   std::vector<std::int64_t> offsets(numElements() + 1);
   std::vector<ElementId> partners(header[2]);
   in.read(reinterpret_cast<char*>(offsets.data()), offsets.size() * sizeof(std::int64_t));
