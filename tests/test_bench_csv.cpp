@@ -105,6 +105,9 @@ TEST(BenchCsv, MalformedRowsNameFileAndLine) {
             std::string::npos);
   EXPECT_NE(readError(h + "m.map,s.scen,x,cbs,solved,1,2,0.1,5,1\n").find(":2: agents"),
             std::string::npos);
+  // 2^32 + 1 agents were read as 1 (cut down to an int); found reviewing the bench_csv fuzz target.
+  EXPECT_NE(readError(h + "m.map,s.scen,4294967297,cbs,solved,1,2,0.1,5,1\n").find(":2: agents must be at most"),
+            std::string::npos);
   EXPECT_NE(readError(h + "m.map,s.scen,3,cbs,done,1,2,0.1,5,1\n").find(":2: status"),
             std::string::npos);
   EXPECT_NE(readError(h + "m.map,s.scen,3,cbs,timeout,4,,0.1,5,1\n")

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <tuple>
 
@@ -102,7 +103,11 @@ BenchRow parseRow(const std::vector<std::string>& f, const std::string& file, in
   r.scen = f[1];
   if (r.map.empty()) throw InputError(file, line, "map is empty");
   if (r.scen.empty()) throw InputError(file, line, "scen is empty");
-  r.agents = static_cast<int>(parseInteger(f[2], "agents", 1, file, line));
+  const long long agents = parseInteger(f[2], "agents", 1, file, line);
+  if (agents > std::numeric_limits<int>::max())  // not cut down to an int silently
+    throw InputError(file, line, "agents must be at most " + std::to_string(std::numeric_limits<int>::max()) +
+                                     ", not '" + f[2] + "'");
+  r.agents = static_cast<int>(agents);
   r.solver = f[3];
   if (r.solver.empty()) throw InputError(file, line, "solver is empty");
   r.status = f[4];
