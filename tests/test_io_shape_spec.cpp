@@ -77,6 +77,9 @@ TEST(IoShapeSpec, MalformedTextSaysWhatIsWrong) {
       {"mesh:0,0,0;0,0,0;1,1,0;0,0,0;0.2,0x2,0.2", "coplanar"},
       {"mesh:1e308,0,0;0,1e308,0;0,0,1e308;-1e308,-1e308,-1e308", "is too large"},
       {"polygon:1e308,1e308;-1e308,1e308;0,-1e308", "is too large"},
+      // Found by fuzzing: products of the coordinates overflowed, and the convexity test
+      // passed in the given order and failed in the written (counter-clockwise) one.
+      {"polygon:1306,1e307;-1e308,1e308;0,1e308", "is too large"},
       {"cube:1", "unknown shape type \"cube\""},
   };
   for (const auto& [text, fragment] : cases) {

@@ -35,5 +35,5 @@ seed ccbs_config $(files xml '<algorithm>')
 seed ccbs_log $(files xml '<log>')
 seed scene $(files yaml)
 seed obj $(files obj)
-# Shape descriptions: the hand-made seeds only.
-mkdir -p "$out/shape_spec"
+# Shape descriptions and bench result CSVs: the hand-made seeds only.
+mkdir -p "$out/shape_spec" "$out/bench_csv"

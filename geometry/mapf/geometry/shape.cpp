@@ -84,6 +84,9 @@ Shape Shape::polygon(const std::vector<Vec3>& points) {
   for (int i = 0; i < n; ++i) {
     const Vec3 &a = points[i], &b = points[(i + 1) % n], &c = points[(i + 2) % n];
     const double cr = cross2(a, b, c);
+    // Scene obstacles are not bounded by kMaxShapeLength: products that overflow would make
+    // the tests below depend on the order of the points.
+    if (!std::isfinite(cr)) throw ShapeError("the polygon's coordinates are too large");
     if (cr == 0) throw ShapeError("polygon point " + std::to_string((i + 1) % n) +
                                   " is collinear with its neighbours or repeated");
     if (sign == 0) sign = cr;
