@@ -17,13 +17,14 @@ all=(movingai_map movingai_scen instance plan_json plan_text graphml
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 
+mkdir -p "$build"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 if ! { cmake -S "$src" -B "$build" -DCMAKE_CXX_COMPILER=/usr/bin/clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-         -DMAPF_FUZZ=ON -DMAPF_BUILD_TESTS=OFF -DMAPF_PYTHON=OFF "${launcher[@]}" >"$build.configure.log" 2>&1 &&
-       nice -n 10 cmake --build "$build" -j2 --target mapf_fuzz >"$build.build.log" 2>&1; }; then
-  tail -n 30 "$build.configure.log" "$build.build.log" 2>/dev/null >&2
-  echo "run.sh: the fuzz build failed (logs: $build.configure.log, $build.build.log)" >&2
+         -DMAPF_FUZZ=ON -DMAPF_BUILD_TESTS=OFF -DMAPF_PYTHON=OFF "${launcher[@]}" >"$build/configure.log" 2>&1 &&
+       nice -n 10 cmake --build "$build" -j2 --target mapf_fuzz >"$build/build.log" 2>&1; }; then
+  tail -n 30 "$build/configure.log" "$build/build.log" 2>/dev/null >&2
+  echo "run.sh: the fuzz build failed (logs: $build/configure.log, $build/build.log)" >&2
   exit 2
 fi
 rm -rf "$build/seeds"
