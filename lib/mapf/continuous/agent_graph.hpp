@@ -36,6 +36,12 @@ class AgentGraph {
   VertexId to(int e) const { return to_[e]; }
   double weight(int e) const { return weight_[e]; }
 
+  // Incoming usable edges of v: indices [rbegin(v), rend(v)) into from()/rweight().
+  int rbegin(VertexId v) const { return rOffset_[v]; }
+  int rend(VertexId v) const { return rOffset_[v + 1]; }
+  VertexId from(int r) const { return rFrom_[r]; }
+  double rweight(int r) const { return rWeight_[r]; }
+
   /// Shortest distances (in edge weight) from every vertex to `goal` over usable edges
   /// (backward Dijkstra); +inf where the goal is unreachable.
   std::vector<double> distancesTo(VertexId goal) const;

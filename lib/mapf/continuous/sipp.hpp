@@ -1,6 +1,6 @@
 #pragma once
-// SIPP (Phillips & Likhachev 2011) for one disc agent in continuous time, as the CCBS low
-// level. The search state is (vertex, safe interval of that vertex, number of landmarks
+// SIPP (Phillips & Likhachev 2011) for one disc agent in continuous time, as the low level
+// of CCBS and of prioritized planning (sipp-pp). The search state is (vertex, safe interval of that vertex, number of landmarks
 // already passed); g is the earliest arrival time in the safe interval, which dominates
 // every later arrival in it because the agent may wait there.
 //
@@ -23,6 +23,11 @@
 // longer start the next landmark's move within its window is pruned. Without that, a search
 // whose landmarks cannot all be met (common under disjoint splitting) sweeps every state of
 // every layer before it answers "no path".
+// What the agent may not do comes from a SippConstraints: the safe intervals of each vertex
+// and the earliest allowed start of each move, asked for as the search reaches them. CCBS's
+// constraints (AgentConstraints below, constraint_intervals.hpp) and prioritized planning's
+// reservations of earlier agents (reserved_intervals.hpp) are the two implementations.
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -50,6 +55,28 @@ struct AgentConstraints {
   double finalArrivalFrom = -kInf;
 };
 
+/// A safe interval of a vertex: the agent may be there at every time in [lo, hi] (closed;
+/// hi may be +inf).
+struct SafeInterval {
+  double lo, hi;
+};
+
+/// What one SIPP search may not do, asked for lazily. Within one search the answers for a
+/// vertex or an edge must not change.
+class SippConstraints {
+ public:
+  virtual ~SippConstraints() = default;
+  /// The safe intervals of v, ascending and disjoint, all within [0, inf]; count 0 when the
+  /// agent may never be at v. The array stays valid until the next call for v.
+  virtual const SafeInterval* safeIntervals(VertexId v, int& count) = 0;
+  /// The earliest time >= t at which the agent may start the move along edge e of its
+  /// AgentGraph (from `from` to graph.to(e)); +inf when it never may.
+  virtual double earliestDeparture(VertexId from, int e, double t) = 0;
+};
+
+class ConstraintIntervals;  // constraint_intervals.hpp
+class GoalDistances;        // goal_distances.hpp
+
 struct SippResult {
   enum class Status { Found, NoPath, Timeout } status = Status::NoPath;
   TimedPath path;  // waypoints; a wait is two consecutive waypoints at one vertex
@@ -60,51 +87,72 @@ struct SippResult {
 class Sipp {
  public:
   /// `graph` is the agent's usable subgraph; it must outlive this object.
-  explicit Sipp(const AgentGraph& graph) : graph_(graph) {}
+  explicit Sipp(const AgentGraph& graph);
+  ~Sipp();
 
-  /// Plans from `start` (at t = 0) to `goal` at `speed`; `distToGoal` from
-  /// graph.distancesTo(goal).
+  /// Plans from `start` (at t = 0) to `goal` at `speed` under CCBS constraints; `distToGoal`
+  /// from graph.distancesTo(goal).
   SippResult plan(VertexId start, VertexId goal, double speed,
                   const std::vector<double>& distToGoal, const AgentConstraints& constraints,
                   const Deadline& deadline);
+  /// The same under any SippConstraints (no landmarks, no target constraint), with the
+  /// distances to the goal computed as the search asks for them (`distToGoal` reset for
+  /// this goal and start).
+  SippResult plan(VertexId start, VertexId goal, double speed, GoalDistances& distToGoal,
+                  SippConstraints& constraints, const Deadline& deadline);
 
  private:
-  struct SafeInterval {
-    double lo, hi;  // closed [lo, hi]; hi may be +inf
-  };
   struct HeapItem {
     double f, g;
     double toGo;  // distance left to the goal (tie-break)
     int state;
   };
+  // A landmark of the search: its move (from -> to along edge e), window and duration.
+  struct Landmark {
+    MoveConstraint move;
+    int edge;
+    double duration;
+    const std::vector<double>* distTo;  // exact distances to move.from
+  };
 
-  void buildIntervals(const std::vector<VertexConstraint>& cons);
-  void buildMoveIndex(const std::vector<MoveConstraint>& cons);
-  void reset();
-  const SafeInterval* intervals(VertexId v, int& count) const;
-  int stateId(VertexId v, int k) const { return ivFirst_[v] < 0 ? v : numV_ + ivFirst_[v] + k; }
-  double earliestDeparture(VertexId from, VertexId to, double t) const;
+  // The search itself; Constraints is ConstraintIntervals (CCBS: calls resolved at compile
+  // time) or any SippConstraints; Dist(v) is the distance from v to the goal.
+  template <class Constraints, class Dist>
+  SippResult search(VertexId start, VertexId goal, double speed, Dist&& distToGoal,
+                    Constraints& constraints,
+                    const std::vector<MoveConstraint>& landmarks, double finalArrivalFrom,
+                    bool flatBound, const Deadline& deadline);
   /// Exact distances to v over the usable graph, cached (landmark moves recur).
   const std::vector<double>& distancesTo(VertexId v);
+  /// The first state of v's block in this search (layers x safe intervals), made on first use.
+  template <class Constraints>
+  int blockOf(VertexId v, Constraints& constraints);
+  int newStates(VertexId v, int intervals, int layers);
 
   std::unordered_map<VertexId, std::vector<double>> distCache_;
 
   const AgentGraph& graph_;
-  int numV_ = 0;
-  // Safe intervals of constrained vertices (others have one: [0, inf]).
-  std::vector<int> ivFirst_, ivCount_;
-  std::vector<SafeInterval> ivs_;
-  std::vector<VertexId> ivVertex_;  // vertex of each entry of ivs_
-  std::vector<VertexId> touchedV_;
-  // Move constraints sorted by (from, to, t1); moveFirst_[from] indexes the first one.
-  std::vector<MoveConstraint> moves_;
-  std::vector<int> moveFirst_;
-  // Per-search state arrays (index: state + layer * statesPerLayer), stamped for reuse.
-  std::vector<unsigned> stamp_;
-  std::vector<double> g_, depart_;
-  std::vector<int> parent_;
-  std::vector<char> closed_;
+  // CCBS's constraints as a SippConstraints, rebuilt for each plan() call that takes them.
+  std::unique_ptr<ConstraintIntervals> constraintIntervals_;
+  // Per search: each vertex reached gets a block of layers x intervals states (stamped).
+  int layers_ = 1;
   unsigned curStamp_ = 0;
+  struct Block {
+    unsigned stamp = 0;  // the search that made it
+    int first = 0;       // its first state
+    int count = 0;       // safe intervals of the vertex
+    const SafeInterval* ivs = nullptr;
+  };
+  std::vector<Block> blocks_;
+  // Per state of this search: vertex, interval k in layer L; its best arrival g so far, by
+  // departing from `parent` at `depart`.
+  struct State {
+    VertexId v;
+    int parent, k, L;
+    double g, depart;
+    bool closed;
+  };
+  std::vector<State> states_;
   std::vector<HeapItem> heap_;
 };
 
