@@ -74,6 +74,12 @@ class ShapeGeometry : public PairGeometry {
     return u->exit;
   }
 
+  TimeInterval unsafeStarts(int i, const DiscMotion& a, int j, const DiscMotion& b) const override {
+    if (!shaped_[i] && !shaped_[j]) return discs_.unsafeStarts(i, a, j, b);
+    return openInterval(
+        unsafeStartTimes(pair(i, j), point3(a.from), point3(a.to), a.t1 - a.t0, motionOf(b)));
+  }
+
   TimeInterval presenceOverlap(int m, const DiscMotion& a, int w, Vector3 at) const override {
     if (!shaped_[m] && !shaped_[w]) return discs_.presenceOverlap(m, a, w, at);
     return openInterval(

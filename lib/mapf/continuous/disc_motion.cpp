@@ -7,7 +7,20 @@ namespace mapf {
 
 namespace {
 Vector3 sub(Vector3 a, Vector3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Vector3 add(Vector3 a, Vector3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+Vector3 scale(Vector3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 double dot(Vector3 a, Vector3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// Restricts [x0, x1] to the x with c x <= d.
+void clipLinear(double c, double d, double& x0, double& x1) {
+  if (c > 0) {
+    x1 = std::min(x1, d / c);
+  } else if (c < 0) {
+    x0 = std::max(x0, d / c);
+  } else if (d < 0) {
+    x1 = -kInf;
+  }
+}
 
 DiscMotion shifted(const DiscMotion& m, double dt) {
   DiscMotion s = m;
@@ -83,6 +96,43 @@ TimeInterval unsafeStartsVsWait(const DiscMotion& a, Vector3 at, double radius, 
   const TimeInterval rel = presenceOverlap(shifted(a, -a.t0), at, radius);
   if (rel.empty() || !(w0 < w1)) return {};
   return {w0 - rel.hi, w1 - rel.lo};
+}
+
+TimeInterval unsafeStarts(const DiscMotion& a, const DiscMotion& b) {
+  if (b.waiting()) return unsafeStartsVsWait(a, b.from, b.radius, b.t0, b.t1);
+  const double dA = a.t1 - a.t0, dB = b.t1 - b.t0;
+  if (!(dA > 0) || !(dB > 0) || !(dB < kInf)) return {};
+  const double R = a.radius + b.radius - kOverlapTolerance;
+  const Vector3 vA = a.velocity(), D = sub(a.from, b.from), w = sub(vA, b.velocity());
+  const double ww = dot(w, w);
+  double xlo = kInf, xhi = -kInf;
+  // tau = c0 + c1 x for x in [x0, x1]: the relative position is (D + w c0) + (w c1 - vA) x.
+  auto cover = [&](double c0, double c1, double x0, double x1) {
+    const TimeInterval iv = quadraticBelow(add(D, scale(w, c0)), sub(scale(w, c1), vA), R, x0, x1);
+    if (iv.empty()) return;
+    xlo = std::min(xlo, iv.lo);
+    xhi = std::max(xhi, iv.hi);
+  };
+  const double cuts[4] = {-dA, std::min(0.0, dB - dA), std::max(0.0, dB - dA), dB};
+  for (int p = 0; p < 3; ++p) {
+    const double x0 = cuts[p], x1 = cuts[p + 1];
+    if (!(x0 < x1)) continue;
+    const double mid = 0.5 * (x0 + x1);
+    // tau's range on this piece: [l0 + l1 x, h0 + h1 x].
+    const double l0 = 0, l1 = mid < 0 ? 0 : 1;
+    const double h0 = mid < dB - dA ? dA : dB, h1 = mid < dB - dA ? 1 : 0;
+    cover(l0, l1, x0, x1);
+    cover(h0, h1, x0, x1);
+    if (!(ww > 0)) continue;  // same velocities: the distance does not depend on tau
+    // The minimiser tau*(x) = c0 + c1 x, where it lies within the range.
+    const double c0 = -dot(D, w) / ww, c1 = dot(vA, w) / ww;
+    double y0 = x0, y1 = x1;
+    clipLinear(l1 - c1, c0 - l0, y0, y1);
+    clipLinear(c1 - h1, h0 - c0, y0, y1);
+    if (y0 < y1) cover(c0, c1, y0, y1);
+  }
+  if (!(xlo < xhi)) return {};
+  return {b.t0 + xlo, b.t0 + xhi};
 }
 
 double unsafeIntervalEnd(const DiscMotion& a, const DiscMotion& b, double precision) {

@@ -73,6 +73,15 @@ double unsafeIntervalEnd(const DiscMotion& a, const DiscMotion& b, double precis
 TimeInterval unsafeStartsVsWait(const DiscMotion& a, Vector3 at, double radius, double w0,
                                 double w1);
 
+/// Move vs any motion in closed form: the open interval of start times s of move `a` (its
+/// duration and geometry fixed, a.t0 ignored) for which it collides with disc motion `b` (a
+/// move, or a wait that may last until +inf). With x = s - b.t0 and tau = t - b.t0 the time
+/// into b's window, a collision is a tau in [max(0, x), min(dB, x + dA)] at which the relative
+/// position D + (vA - vB) tau - vA x is within the contact distance; the smallest distance
+/// over tau is at one end of that range or at the unconstrained minimiser, each affine in x on
+/// the three pieces of x where the ends of the range are, so each is one quadratic in x.
+TimeInterval unsafeStarts(const DiscMotion& a, const DiscMotion& b);
+
 /// The open interval of absolute times during which moving disc `a` overlaps a disc of
 /// radius `radius` resting at `at` (only within a's own time window).
 TimeInterval presenceOverlap(const DiscMotion& a, Vector3 at, double radius);

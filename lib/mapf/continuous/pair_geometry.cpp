@@ -40,6 +40,16 @@ double DiscPairGeometry::unsafeIntervalEnd(int i, const DiscMotion& a, int j,
   return mapf::unsafeIntervalEnd(withRadius(a, radii_[i]), withRadius(b, radii_[j]), precision);
 }
 
+TimeInterval DiscPairGeometry::unsafeStarts(int i, const DiscMotion& a, int j,
+                                            const DiscMotion& b) const {
+  if (points(i, j)) {  // a delayed by d collides for d in (lo - h, hi + h)
+    const HeadwayGaps gaps = headwayGaps(a, b);
+    if (gaps.empty()) return {};
+    return {a.t0 + gaps.lo - headway_, a.t0 + gaps.hi + headway_};
+  }
+  return mapf::unsafeStarts(withRadius(a, radii_[i]), withRadius(b, radii_[j]));
+}
+
 double DiscPairGeometry::contactDistance(int i, int j) const {
   return std::max(0.0, radii_[i] + radii_[j] - kOverlapTolerance);
 }

@@ -39,6 +39,11 @@ class PairGeometry {
   /// agent j on move `b`, and starting at `end` does not; a.t0 when they do not collide.
   virtual double unsafeIntervalEnd(int i, const DiscMotion& a, int j, const DiscMotion& b,
                                    double precision) const = 0;
+  /// The open interval of start times s at which agent i, making move `a` (its geometry and
+  /// duration fixed, a.t0 ignored) during [s, s + duration], collides with agent j on motion
+  /// `b` (a move, or a wait that may last until +inf); empty when no start time collides.
+  /// Two points: the starts for which some time gap at a shared point is below the headway.
+  virtual TimeInterval unsafeStarts(int i, const DiscMotion& a, int j, const DiscMotion& b) const = 0;
   /// As presenceOverlap: the open interval of times (within a's window) during which agent m
   /// on move `a` overlaps agent w resting at `at`. Two points: (t - h, t + h) with t the time
   /// at which m passes `at` (any presence of w there then collides), empty if it does not.
@@ -82,6 +87,7 @@ class DiscPairGeometry : public PairGeometry {
                                  const DiscMotion& b) const override;
   double unsafeIntervalEnd(int i, const DiscMotion& a, int j, const DiscMotion& b,
                            double precision) const override;
+  TimeInterval unsafeStarts(int i, const DiscMotion& a, int j, const DiscMotion& b) const override;
   TimeInterval presenceOverlap(int m, const DiscMotion& a, int w, Vector3 at) const override;
   bool footprintClear(int agent, const GridMap& map, Cell a, Cell b) const override;
   std::string footprintKey(int agent) const override;

@@ -7,6 +7,7 @@
 #include <mapf/solvers/icts.hpp>
 #include <mapf/solvers/joint_state_search.hpp>
 #include <mapf/solvers/prioritized.hpp>
+#include <mapf/solvers/sipp_pp.hpp>
 #include <mapf/solvers/solver.hpp>
 
 namespace mapf {
@@ -23,6 +24,7 @@ void registerBuiltinSolvers() {
   registerIcbs();
   registerCbsh();
   registerIcts();
+  registerSippPp();
 }
 
 }  // namespace mapf

@@ -45,6 +45,9 @@ class ShapedDetection : public PairGeometry {
                            double precision) const override {
     return of(i, j).unsafeIntervalEnd(i, a, j, b, precision);
   }
+  TimeInterval unsafeStarts(int i, const DiscMotion& a, int j, const DiscMotion& b) const override {
+    return of(i, j).unsafeStarts(i, a, j, b);
+  }
   TimeInterval presenceOverlap(int m, const DiscMotion& a, int w, Vector3 at) const override {
     return of(m, w).presenceOverlap(m, a, w, at);
   }
