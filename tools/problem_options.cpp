@@ -66,8 +66,8 @@ Rules (Stern et al. 2019; override the instance file's):
       --at-target MODE     stay (default) or disappear
       --objective OBJ      soc (default), makespan or fuel
 Agents:
-      --radius R           every agent is a disc of radius R (ccbs; cbs and pp as large
-                           agents on 4-neighbour grids; default 0 = point agents on
+      --radius R           every agent is a disc of radius R (ccbs, sipp-pp; cbs and pp as
+                           large agents on 4-neighbour grids; default 0 = point agents on
                            MovingAI maps and instances, sqrt(2)/4 on Continuous-CBS
                            files, as there)
       --shape SPEC         every agent is a large agent of this shape (overrides the
@@ -76,8 +76,8 @@ Agents:
                              polygon:X1,Y1;X2,Y2;...  (convex, relative to the agent)
                            3D roadmaps: sphere:R  box:WxHxD[@YAW]  capsule:RxL
                              mesh:X1,Y1,Z1;...  (convex hull); YAW in radians
-                           (docs/shapes.md). validate checks the exact shapes; ccbs plans
-                           them; cbs and pp plan them on 4-neighbour grids (one cell per
+                           (docs/shapes.md). validate checks the exact shapes; ccbs and
+                           sipp-pp plan them; cbs and pp on 4-neighbour grids (one cell per
                            step); icbs, cbsh, icts, joint-astar refuse them
       --speed V            every agent's speed (default 1)
 )";
