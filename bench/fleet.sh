@@ -14,8 +14,9 @@
 # Environment:
 #   MAPF_BIN   mapf binary (default build/mapf, built in Release if missing)
 #   MAPF_DATA  the data folder (see bench/data-dir.sh): movingai/maps and movingai/scen-random
-# Prints one row per run: status, wall-clock and CPU seconds of the whole `mapf solve` process
-# (the plan is checked by the validator inside it), its peak memory, the sum of costs, the
+# Prints one row per run: status, the solver's own wall-clock seconds (runtime_s), wall-clock
+# and CPU seconds of the whole `mapf solve` process (reading the map, the solver, and the
+# validator that checks the plan), its peak memory, the sum of costs, the
 # lower bound (the sum of the agents' single-agent shortest times: the scenario's optimal
 # lengths, octile distances without corner cutting, which is what a disc of radius sqrt(2)/4
 # may do with 8 neighbours, at speed 1) and their ratio.
@@ -76,7 +77,7 @@ def run(scen, n):
 
 print(f"sipp-pp on {mapname}, {k} neighbours, radius sqrt(2)/4, {limit:g} s limit"
       + (", " + " ".join(params) if params else ""))
-header = f"{'scen':>4} {'agents':>6} {'status':>8} {'wall_s':>8} {'cpu_s':>8} {'mem_mb':>7} " \
+header = f"{'scen':>4} {'agents':>6} {'status':>8} {'solve_s':>8} {'wall_s':>8} {'cpu_s':>8} {'mem_mb':>7} " \
          f"{'soc':>11} {'lower_bd':>11} {'soc/lb':>7}"
 print(header)
 print("-" * len(header))
@@ -93,7 +94,7 @@ for s in scens:
         try:
             js = json.loads(out.strip().splitlines()[-1])
         except Exception:
-            print(f"{s:>4} {n:>6} {'error':>8} {wall:>8.2f} {cpu:>8.2f}  {err.strip()[-160:]}")
+            print(f"{s:>4} {n:>6} {'error':>8} {'-':>8} {wall:>8.2f} {cpu:>8.2f}  {err.strip()[-160:]}")
             continue
         lb = sum(lengths[:n])
         soc = js.get("soc")
@@ -102,6 +103,7 @@ for s in scens:
             status = "invalid"
         soc_text = f"{soc:>11.2f}" if soc is not None else f"{'-':>11}"
         ratio = f"{soc / lb:>7.4f}" if soc is not None else f"{'-':>7}"
-        print(f"{s:>4} {n:>6} {status:>8} {wall:>8.2f} {cpu:>8.2f} {mem:>7.0f} {soc_text} "
+        solve = js.get("runtime_s", 0)
+        print(f"{s:>4} {n:>6} {status:>8} {solve:>8.2f} {wall:>8.2f} {cpu:>8.2f} {mem:>7.0f} {soc_text} "
               f"{lb:>11.2f} {ratio}", flush=True)
 EOF

@@ -282,7 +282,8 @@ TEST(SolversSippPp, RestartsFindAPlanWhenTheGivenOrderFails) {
   for (const std::string seed : {"0", "1", "7"}) {
     const SolveResult r = runSippPp(p, {{"order", "given"}, {"restarts", "on"}, {"seed", seed}});
     expectValid(p, r);
-    EXPECT_GE(r.stats.generated, 2);  // the given order, then at least one more
+    // The given order, then one with the agent that failed (1) first, whatever the seed.
+    EXPECT_EQ(r.stats.generated, 2);
   }
   // The longer agent first: longest-first succeeds at once, shortest-first needs a restart.
   const SolveResult longest = runSippPp(p, {{"order", "longest-first"}, {"restarts", "off"}});

@@ -60,12 +60,16 @@ class SippPpSearch {
   };
 
   bool buildGeometry(std::string& error);
-  // Usable subgraphs (one per footprint) and exact distances; false on timeout, with
-  // `infeasible` set when some target is unreachable.
+  // Usable subgraphs (one per footprint), the classes of footprint and speed, and each
+  // agent's single-agent shortest time; false on timeout, with `infeasible` set when some
+  // target is unreachable.
   bool buildGraphs(std::string& infeasible);
   std::string overlapsAtEnds() const;
   bool overlapAt(int a, VertexId pa, int b, VertexId pb) const;
   std::vector<int> initialOrder();
+  // The next order after one failed at `failed`: a random one, with the agents that failed so
+  // far first (the most recent first).
+  std::vector<int> restartOrder(int failed, std::mt19937_64& rng);
   Attempt plan(const std::vector<int>& order);
   ReservedIntervals& intervalsFor(int agent);
 
@@ -84,6 +88,7 @@ class SippPpSearch {
   unsigned long long uses_ = 0;
   std::unique_ptr<ReservationTable> table_;
   std::vector<TimedPath> paths_;
+  std::vector<int> failed_;  // the agents whose orders failed, the most recent first
   SolveStats stats_;
 };
 
@@ -220,6 +225,20 @@ std::vector<int> SippPpSearch::initialOrder() {
   return order;
 }
 
+std::vector<int> SippPpSearch::restartOrder(int failed, std::mt19937_64& rng) {
+  failed_.erase(std::remove(failed_.begin(), failed_.end(), failed), failed_.end());
+  failed_.insert(failed_.begin(), failed);
+  std::vector<char> first(n_, 0);
+  for (int a : failed_) first[a] = 1;
+  std::vector<int> rest;
+  for (int a = 0; a < n_; ++a)
+    if (!first[a]) rest.push_back(a);
+  std::shuffle(rest.begin(), rest.end(), rng);
+  std::vector<int> order = failed_;
+  order.insert(order.end(), rest.begin(), rest.end());
+  return order;
+}
+
 ReservedIntervals& SippPpSearch::intervalsFor(int agent) {
   SpeedClass& c = classes_[classOf_[agent]];
   c.lastUse = ++uses_;
@@ -318,7 +337,7 @@ SolveResult SippPpSearch::run() {
                     "sipp-pp: agent " + std::to_string(attempt.failed) +
                         " found no path around the agents before it in this order (not a proof "
                         "that no plan exists; --param restarts=on tries other orders)");
-    std::shuffle(order.begin(), order.end(), rng);
+    order = restartOrder(attempt.failed, rng);
   }
   res.status = SolveStatus::Solved;
   res.plan.paths = std::move(paths_);
@@ -346,7 +365,8 @@ class SippPpSolver : public Solver {
                  "single-agent shortest time), random (from seed)");
     declareParam("seed", "0", "seed of the random order and of the restarts' orders");
     declareParam("restarts", "on",
-                 "when an order fails, plan again in new random orders until the time limit");
+                 "when an order fails, plan again in new random orders (the agents that failed "
+                 "first) until the time limit");
   }
   std::string name() const override { return "sipp-pp"; }
   std::string description() const override {
