@@ -1,6 +1,7 @@
 #include <mapf/geometry/ccbs_shapes.hpp>
 
 #include <cmath>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -56,6 +57,13 @@ class ShapeGeometry : public PairGeometry {
                                     std::to_string(graphDim) + "D " +
                                     (problem.grid ? "grid" : "roadmap"));
     }
+    // Footprint ids, so that a pair's ShapePair is found without formatting its shapes.
+    std::map<std::string, int> ids;
+    for (const Shape& shape : shapes_)
+      footprint_.push_back(ids.emplace(shape.describe(), static_cast<int>(ids.size())).first->second);
+    numFootprints_ = static_cast<int>(ids.size());
+    if (numFootprints_ <= kMaxIndexedFootprints)
+      pairOf_.assign(static_cast<size_t>(numFootprints_) * numFootprints_, nullptr);
   }
 
   TimeInterval collisionInterval(int i, const DiscMotion& a, int j,
@@ -125,7 +133,14 @@ class ShapeGeometry : public PairGeometry {
   }
 
  private:
-  const ShapePair& pair(int i, int j) const { return pairs_.get(shapes_[i], shapes_[j]); }
+  const ShapePair& pair(int i, int j) const {
+    if (pairOf_.empty()) return pairs_.get(shapes_[i], shapes_[j]);
+    const ShapePair*& p = pairOf_[static_cast<size_t>(footprint_[i]) * numFootprints_ + footprint_[j]];
+    if (!p) p = &pairs_.get(shapes_[i], shapes_[j]);
+    return *p;
+  }
+  // Beyond this many distinct footprints the pairs are looked up by their shapes' text.
+  static constexpr int kMaxIndexedFootprints = 1024;
 
   DiscPairGeometry discs_;
   std::vector<Shape> shapes_;
@@ -133,6 +148,9 @@ class ShapeGeometry : public PairGeometry {
   std::vector<double> realRadius_;
   Shape cell_;  // a blocked grid cell: the unit square
   mutable ShapePairCache pairs_, cells_;
+  std::vector<int> footprint_;  // per agent: its footprint's id
+  int numFootprints_ = 0;
+  mutable std::vector<const ShapePair*> pairOf_;  // by footprint pair, once looked up
 };
 
 }  // namespace
