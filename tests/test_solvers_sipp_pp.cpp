@@ -261,6 +261,23 @@ TEST(SolversSippPp, AnAgentEndsItsPlanOnlyWhenNoEarlierAgentPassesLater) {
   EXPECT_TRUE(meet) << "arrival " << arrival;
 }
 
+TEST(SolversSippPp, AnAgentAtItsTargetStepsAsideForAnEarlierOne) {
+  // Agent 1 starts at its target, vertex 2 of the line, which agent 0 (planned first) passes
+  // at t = 2: it steps aside to vertex 7 above it and comes back once agent 0 has gone by
+  // (agent 0 is within 0.6 of vertex 2 until t = 2.6).
+  const Problem p = roadmap({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {1.5, 1}, {2.5, 1}, {2, 1}},
+                            {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {1, 5}, {5, 6}, {6, 3}, {2, 7}},
+                            {Agent{0, 4, 0.3, 1}, Agent{2, 2, 0.3, 1}});
+  const SolveResult r = runSippPp(p, {{"order", "given"}, {"restarts", "off"}});
+  expectValid(p, r);
+  ASSERT_EQ(r.status, SolveStatus::Solved);
+  bool aside = false;
+  for (const Waypoint& w : r.plan.paths[1]) aside = aside || w.v == 7;
+  EXPECT_TRUE(aside);
+  EXPECT_GE(r.plan.paths[1].back().t, 2.6 - 1e-9);
+  EXPECT_GT(r.costs.soc, 4);  // agent 0 alone costs 4, agent 1 alone 0
+}
+
 namespace {
 
 // Agent 0 goes from a side vertex 3 above vertex 1 to vertex 1, agent 1 along the line
