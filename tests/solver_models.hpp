@@ -18,7 +18,10 @@ inline SolveResult runListed(const std::string& name, const Problem& problem, do
 
 /// Solvers whose plans are timed by the edges' lengths over the agents' speeds (continuous
 /// time), not by unit steps: their optimum is not the discrete one (ccbs:
-/// lib/mapf/solvers/ccbs.hpp). Every other solver plans unit steps.
-inline bool continuousTimeSolver(const std::string& solver) { return solver == "ccbs"; }
+/// lib/mapf/solvers/ccbs.hpp; sipp-pp: lib/mapf/solvers/sipp_pp.hpp). Every other solver
+/// plans unit steps.
+inline bool continuousTimeSolver(const std::string& solver) {
+  return solver == "ccbs" || solver == "sipp-pp";
+}
 
 }  // namespace mapf::test

@@ -39,7 +39,7 @@ bool accepts(const std::string& solver, const Rules& r) {
   if (solver == "icts")
     return soc && stay && !r.forbidden.forbids(ConflictKind::Following) &&
            !r.forbidden.forbids(ConflictKind::Cycle);
-  if (solver == "ccbs")
+  if (solver == "ccbs" || solver == "sipp-pp")
     return stay && r.objective != Objective::SumOfFuel && r.forbidden == ConflictSet::standard();
   return true;  // pp, joint-astar, and any solver added later: every rule
 }
@@ -152,8 +152,9 @@ void checkSolver(const SolverInfo& info, const Instance& inst, const BruteForceR
       lower = obj == Objective::Makespan ? std::max(lower, d) : lower + d;
     EXPECT_GE(r.costs.value(obj), lower - 1e-9);
     // On unit 4-neighbour grids every discrete plan without vertex, edge or swapping
-    // conflicts keeps the points' headway: the continuous optimum is at most the discrete one.
-    if (inst.graph == "4" && feasible) {
+    // conflicts keeps the points' headway: the continuous optimum is at most the discrete one
+    // (which an optimal solver finds; sipp-pp need not).
+    if (inst.graph == "4" && feasible && info.optimal) {
       EXPECT_LE(r.costs.value(obj), best.cost + 1e-9);
       t.optimalMatches += std::abs(r.costs.value(obj) - best.cost) < 1e-9;
     }

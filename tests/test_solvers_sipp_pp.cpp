@@ -354,8 +354,23 @@ TEST(SolversSippPp, InfeasibleOnlyWhenProven) {
 }
 
 TEST(SolversSippPp, AFleetNoOrderCanPlanEndsAtTheTimeLimit) {
-  // Two agents swap the ends of a single edge: every order fails, none is a proof.
-  const Problem p = roadmap({{0, 0}, {1, 0}}, {{0, 1}}, {Agent{0, 1, 0.2, 1}, Agent{1, 0, 0.2, 1}});
+  // Two agents swap the ends of a single edge: every order fails, none is a proof. With two
+  // agents both orders are tried, then the run ends (status error).
+  std::vector<Point> points{{0, 0}, {1, 0}};
+  std::vector<std::pair<int, int>> edges{{0, 1}};
+  std::vector<Agent> agents{Agent{0, 1, 0.2, 1}, Agent{1, 0, 0.2, 1}};
+  const SolveResult two = runSippPp(roadmap(points, edges, agents));
+  EXPECT_EQ(two.status, SolveStatus::Error) << two.message;
+  EXPECT_NE(two.message.find("every one of the 2 priority orders failed"), std::string::npos)
+      << two.message;
+  EXPECT_EQ(two.stats.generated, 2);
+  // With six more agents, each resting alone on its own vertex, there are too many orders to
+  // try them all: restarts run until the time limit.
+  for (int k = 0; k < 6; ++k) {
+    points.push_back({10.0 + 3 * k, 10});
+    agents.push_back(Agent{2 + k, 2 + k, 0.2, 1});
+  }
+  const Problem p = roadmap(points, edges, agents);
   const auto t0 = std::chrono::steady_clock::now();
   const SolveResult r = runSippPp(p, {}, 0.5);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -425,11 +440,11 @@ TEST(SolversSippPp, ShapesNeedTheGeometryModule) {
 TEST(SolversSippPp, BadParametersAreRefused) {
   const Problem p = lineWithBypass({Agent{4, 2, 0.3, 1}, Agent{0, 4, 0.3, 1}});
   registerBuiltinSolvers();
+  // Refused when set, before anything is solved.
   for (const auto& [key, value] : Params{{"order", "fastest"}, {"order", ""}, {"seed", "-1"},
                                          {"seed", "1.5"}, {"seed", "x"}, {"restarts", "maybe"}}) {
     auto s = makeSolver("sipp-pp");
-    s->setParam(key, value);
-    EXPECT_THROW(s->solve(p, Deadline::in(5)), std::invalid_argument) << key << "=" << value;
+    EXPECT_THROW(s->setParam(key, value), std::invalid_argument) << key << "=" << value;
   }
   EXPECT_THROW(makeSolver("sipp-pp")->setParam("weight", "2"), std::invalid_argument);
   EXPECT_THROW(mapf::solve(p, "sipp-pp", 5, {{"order", "fastest"}}), std::invalid_argument);

@@ -8,7 +8,7 @@
 #include <memory>
 #include <numeric>
 #include <random>
-#include <stdexcept>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,6 +36,9 @@ struct SippPpOptions {
 // they hold less than this; beyond it the least recently used one is dropped (and rebuilt
 // when its footprint and speed come again).
 constexpr size_t kCacheBudgetBytes = size_t{512} << 20;
+// Up to this many agents (7! = 5040 orders) restarts try each order once and then stop (status
+// error) rather than repeat orders until the time limit.
+constexpr int kEnumerableAgents = 7;
 
 class SippPpSearch {
  public:
@@ -323,6 +326,10 @@ SolveResult SippPpSearch::run() {
   paths_.assign(n_, {});
   std::vector<int> order = initialOrder();
   std::mt19937_64 rng(opt_.seed);
+  // A few agents have few orders: each is tried once, then the run ends.
+  std::set<std::vector<int>> triedOrders;
+  long long orders = 1;
+  for (int k = 2; k <= n_ && n_ <= kEnumerableAgents; ++k) orders *= k;
   for (long long tried = 1;; ++tried) {
     const Attempt attempt = plan(order);
     ++stats_.generated;  // orders tried
@@ -337,7 +344,18 @@ SolveResult SippPpSearch::run() {
                     "sipp-pp: agent " + std::to_string(attempt.failed) +
                         " found no path around the agents before it in this order (not a proof "
                         "that no plan exists; --param restarts=on tries other orders)");
+    if (n_ <= kEnumerableAgents) {
+      triedOrders.insert(order);
+      if (static_cast<long long>(triedOrders.size()) == orders)
+        return finish(SolveStatus::Error,
+                      "sipp-pp: every one of the " + std::to_string(orders) +
+                          " priority orders failed (prioritized planning cannot plan these "
+                          "agents; not a proof that no plan exists)");
+    }
     order = restartOrder(attempt.failed, rng);
+    // (the next order not tried yet: the permutations form one cycle)
+    while (n_ <= kEnumerableAgents && triedOrders.count(order))
+      std::next_permutation(order.begin(), order.end());
   }
   res.status = SolveStatus::Solved;
   res.plan.paths = std::move(paths_);
@@ -348,23 +366,23 @@ SolveResult SippPpSearch::run() {
   return res;
 }
 
-Order parseOrder(const std::string& v) {
+Order orderOf(const std::string& v) {
   if (v == "given") return Order::Given;
-  if (v == "shortest-first") return Order::ShortestFirst;
   if (v == "longest-first") return Order::LongestFirst;
   if (v == "random") return Order::Random;
-  throw std::invalid_argument("parameter order must be given, shortest-first, longest-first or "
-                              "random, not '" + v + "'");
+  return Order::ShortestFirst;
 }
 
 class SippPpSolver : public Solver {
  public:
   SippPpSolver() {
     declareParam("order", "shortest-first",
+                 ParamDomain::oneOf({"given", "shortest-first", "longest-first", "random"}),
                  "priority order: given (agent 0 first), shortest-first or longest-first (by "
                  "single-agent shortest time), random (from seed)");
-    declareParam("seed", "0", "seed of the random order and of the restarts' orders");
-    declareParam("restarts", "on",
+    declareParam("seed", "0", ParamDomain::integer(0, 9007199254740992.0),  // 2^53: exact
+                 "seed of the random order and of the restarts' orders");
+    declareParam("restarts", "on", ParamDomain::onOff(),
                  "when an order fails, plan again in new random orders (the agents that failed "
                  "first) until the time limit");
   }
@@ -377,14 +395,10 @@ class SippPpSolver : public Solver {
   bool optimal() const override { return false; }
 
   SolveResult solve(const Problem& problem, const Deadline& deadline) override {
-    SippPpOptions o;
-    o.order = parseOrder(param("order"));
+    SippPpOptions o;  // (the values were checked when they were set)
+    o.order = orderOf(param("order"));
     o.restarts = boolParam("restarts");
-    const double seed = doubleParam("seed");
-    if (!(seed >= 0) || seed > 9007199254740992.0 || seed != std::floor(seed))
-      throw std::invalid_argument("parameter seed must be a non-negative integer, not '" +
-                                  param("seed") + "'");
-    o.seed = static_cast<unsigned long long>(seed);
+    o.seed = static_cast<unsigned long long>(doubleParam("seed"));
     if (std::string why = refusal(problem); !why.empty()) return mapf::refusal(why);
     const auto t0 = std::chrono::steady_clock::now();
     SolveResult res = keep(std::make_unique<SippPpSearch>(problem, o, deadline)).run();

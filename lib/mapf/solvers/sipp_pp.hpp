@@ -25,10 +25,11 @@
 //   (status timeout), each with the agents that have failed so far in front, the most recent
 //   first (an agent that cannot get past the earlier ones often can when planned before
 //   them: on Continuous-CBS's sparse roadmap this solved 100 agents where plain random
-//   restarts did not find a plan in 10 s); without, the run ends with status error. Neither
-//   is a proof that no plan exists: status infeasible is returned only for a target
-//   unreachable from its source for the agent's footprint, or two agents that overlap at
-//   their sources or at their targets.
+//   restarts did not find a plan in 10 s); without, the run ends with status error. With at
+//   most 7 agents each order is tried once, and when all have failed the run ends with
+//   status error. None of these is a proof that no plan exists: status infeasible is
+//   returned only for a target unreachable from its source for the agent's footprint, or
+//   two agents that overlap at their sources or at their targets.
 //
 // Rules as ccbs: stay-at-target, every overlap forbidden (the default conflict set), sum of
 // costs or makespan (neither is minimised: the plan is only the one the order gives).
