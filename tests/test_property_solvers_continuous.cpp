@@ -301,8 +301,11 @@ TEST(PropertySolversContinuous, OptimalDiscreteSolversMatchTheJointStateSearchFo
       SCOPED_TRACE("solver " + info.name);
       EXPECT_EQ(planFailures(inst, r.plan), "");
       if (continuousTimeSolver(info.name)) {
-        // a discrete plan of unit steps is a plan in continuous time too
-        EXPECT_LE(r.costs.soc, *best + 1e-6);
+        // a discrete plan of unit steps is a plan in continuous time too (an optimal
+        // solver's plan costs no more; sipp-pp's may)
+        if (info.optimal) {
+          EXPECT_LE(r.costs.soc, *best + 1e-6);
+        }
         continue;
       }
       if (info.optimal) {

@@ -463,7 +463,7 @@ TEST(SolversSippPp, ListedAndSolvedByTheTool) {
   const auto help = mapf::testing::runTool("solve --help", "sipppp_help");
   EXPECT_EQ(help.exitCode, 0);
   EXPECT_NE(help.out.find("  sipp-pp "), std::string::npos);
-  EXPECT_NE(help.out.find("--param order=... (default shortest-first)"), std::string::npos);
+  EXPECT_NE(help.out.find("--param order=... (default shortest-first;"), std::string::npos);
   const std::string grid = "-m data/benchmarks/movingai/maps/random-32-32-10.map -a "
                            "data/benchmarks/movingai/scen-random/random-32-32-10-random-1.scen -k 30 "
                            "--neighborhood 16 --radius 0.3 --solver sipp-pp";
