@@ -163,3 +163,29 @@ TEST(ToolBadInput, SolveAndValidateReadTheSceneOnce) {
   EXPECT_EQ(checked.first, 0) << checked.second;
   EXPECT_NE(checked.second.find("valid: yes"), std::string::npos) << checked.second;
 }
+
+// A large agent whose footprint does not fit at its source or target on a grid is bad input
+// (as a scene's start inside an obstacle is): the scenario's line, whatever the solver.
+TEST(ToolBadInput, AgentsWhoseFootprintDoesNotFitTheGridAreRefused) {
+  const std::string map = "data/maps/random-32-32-10.map",
+                    scen = "data/scen/random-32-32-10-random-1.scen";
+  const std::string plan = scratch("fit_plan.json");
+  for (const char* solver : {"ccbs", "sipp-pp", "cbs"}) {
+    for (const char* agent : {"--radius 3", "--shape box:5x1"}) {
+      std::filesystem::remove(plan);
+      const auto r = runTool("solve -m " + map + " -a " + scen + " -k 3 -s " + solver + " " +
+                                 agent + " -o " + plan,
+                             "fit");
+      expectOneLineRefusal(r, std::string(solver) + " " + agent);
+      // agent 0 is the scenario's first row, on line 2; its source (11, 6) is within 3 of
+      // a blocked cell
+      EXPECT_EQ(r.err.rfind(scen + ":2: agent 0", 0), 0u) << r.err;
+      EXPECT_NE(r.err.find("is not free for its footprint"), std::string::npos) << r.err;
+      EXPECT_FALSE(std::filesystem::exists(plan));
+    }
+  }
+  // a disc that fits is planned
+  const auto ok = runTool("solve -m " + map + " -a " + scen + " -k 3 -s ccbs --radius 0.3",
+                          "fit_ok");
+  EXPECT_EQ(ok.exitCode, 0) << ok.out << ok.err;
+}

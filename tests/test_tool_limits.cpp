@@ -93,13 +93,15 @@ TEST(ToolLimits, HelpNamesTheMemoryLimitAndEveryStatus) {
 }
 
 TEST(ToolLimits, HugeShapesDoNotHang) {
-  for (const std::string solver : {"cbs", "pp", "ccbs"})
+  // The tool refuses footprints that do not fit at their sources (bad input, exit 2) before
+  // any solver runs; the solvers themselves, through the library, prove them infeasible.
+  for (const std::string solver : {"cbs", "pp", "ccbs", "sipp-pp"})
     for (const std::string agents : {"--radius 1e9", "--shape box:1e9x1e9"}) {
       const auto r = runTool("solve -m " + kMap + " -a " + kScen + " -k 2 -t 0.5 -s " + solver +
                                  " " + agents + " --stats-json",
                              "huge");
-      EXPECT_EQ(r.exitCode, 1) << solver << " " << agents << r.err;
-      EXPECT_NE(r.out.find("\"status\": \"infeasible\""), std::string::npos) << r.out;
+      EXPECT_EQ(r.exitCode, 2) << solver << " " << agents << r.err;
+      EXPECT_NE(r.err.find("is not free for its footprint"), std::string::npos) << r.err;
     }
 }
 

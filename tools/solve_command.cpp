@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 
+#include "agent_fit.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
 #include <mapf/api/confirm.hpp>
@@ -223,6 +224,7 @@ int runSolve(int argc, char** argv, int first) {
 
   std::optional<roadmaps::Scene> scene;  // read once: it may come through a pipe
   const Problem problem = loadProblem(args, SceneWithoutRoadmap::BuildOne, &scene);
+  checkAgentsFitTheGrid(args, problem);
   const Deadline deadline = Deadline::in(timeLimit).withMemoryLimit(memoryLimit);
   SolveResult result = runSolver(*solver, problem, deadline);
   keepUntilExit(solver);  // its search is freed by the operating system, after the output
