@@ -3,10 +3,14 @@
 // answer at once, and correctly: such an agent overlaps the map's border everywhere.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 
+#include <mapf/api/solve.hpp>
 #include <mapf/api/validate.hpp>
+#include <mapf/geometry/register.hpp>
+#include <mapf/io/grid_problem.hpp>
 #include <mapf/model/problem.hpp>
 #include <mapf/search/footprint_table.hpp>
 #include "scratch_path.hpp"
@@ -88,15 +92,26 @@ TEST(HugeAgents, ValidateRefusesShapesLargerThanTheMapAtOnce) {
 TEST(HugeAgents, SolversProveHugeAgentsInfeasible) {
   // A box of 1e50 fits nowhere; ccbs used to refuse such boxes (their bounding radius
   // overflowed to inf) while cbs and pp proved them infeasible. (The sanitizer build of the
-  // tests also checks that no cell arithmetic overflows on the way.)
-  for (const std::string solver : {"cbs", "pp", "ccbs"})
-    for (const std::string agents : {"--shape box:1e50x1e50", "--radius 1e308"}) {
-      const auto r = runTool("solve -m data/maps/empty-8-8.map -a data/scen/empty-8-8-random-1.scen"
-                             " -k 2 -t 5 --stats-json -s " + solver + " " + agents,
-                             "huge_solve_box");
-      EXPECT_EQ(r.exitCode, 1) << solver << " " << agents << r.err;
-      EXPECT_NE(r.out.find("\"status\": \"infeasible\""), std::string::npos)
-          << solver << " " << agents << ": " << r.out;
+  // tests also checks that no cell arithmetic overflows on the way.) The tool refuses such
+  // agents as bad input before any solver runs; through the library the solvers prove it.
+  geometry::registerShapedAgents();
+  const Problem grid = loadGridProblem("data/maps/empty-8-8.map",
+                                       "data/scen/empty-8-8-random-1.scen", 2);
+  for (const std::string solver : {"cbs", "pp", "ccbs", "sipp-pp"})
+    for (const bool box : {true, false}) {
+      Problem p = grid;
+      for (Agent& a : p.agents) {
+        a.shape = box ? "box:1e50x1e50" : "";
+        a.radius = box ? 1e50 * std::sqrt(0.5) : 1e308;
+      }
+      const SolveResult r = solve(p, solver, 5);
+      EXPECT_EQ(r.status, SolveStatus::Infeasible) << solver << " " << box << ": " << r.message;
+      const auto tool = runTool("solve -m data/maps/empty-8-8.map -a data/scen/empty-8-8-random-1.scen"
+                                " -k 2 -t 5 --stats-json -s " + solver +
+                                    (box ? " --shape box:1e50x1e50" : " --radius 1e308"),
+                                "huge_solve_box");
+      EXPECT_EQ(tool.exitCode, 2) << solver << " " << box << tool.err;
+      EXPECT_NE(tool.err.find("is not free for its footprint"), std::string::npos) << tool.err;
     }
   // On roadmaps the largest shapes cover each other at their sources (3D boxes of 1e80 were
   // "solved" before shapes were bounded).
