@@ -39,7 +39,7 @@ bool accepts(const std::string& solver, const Rules& r) {
   if (solver == "icts")
     return soc && stay && !r.forbidden.forbids(ConflictKind::Following) &&
            !r.forbidden.forbids(ConflictKind::Cycle);
-  if (solver == "ccbs" || solver == "sipp-pp")
+  if (solver == "ccbs" || solver == "sipp-pp" || solver == "sipp-lns")
     return stay && r.objective != Objective::SumOfFuel && r.forbidden == ConflictSet::standard();
   return true;  // pp, joint-astar, and any solver added later: every rule
 }

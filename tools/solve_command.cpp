@@ -46,6 +46,11 @@ Solves a MAPF problem and writes its plan.
       --ccbs-log OUT.xml   also write the plan as a Continuous-CBS log (continuous plans)
       --stats-json         print one JSON object on stdout: solved, status, soc,
                            makespan, fuel, runtime_s, expanded, generated, ...
+                           (anytime solvers, sipp-lns: also initial_soc,
+                           initial_runtime_s, iterations, repair_iterations)
+      --progress           print the sum of costs on stderr as it falls, one line
+                           "progress SECONDS SOC" per improvement of an anytime
+                           solver (sipp-lns); other solvers print their final one
 Status: solved, timeout, infeasible (the solver proved that no plan exists), error (the
 solver refused the problem or failed; the message says why), out_of_memory (it exceeded
 --memory-limit). Every solved plan is checked by the independent validator (as mapf
@@ -155,6 +160,13 @@ std::string statsJson(const Problem& problem, const std::string& solverName,
   o.add("runtime_s", r.stats.runtimeSeconds).add("expanded", r.stats.expanded);
   o.add("generated", r.stats.generated).add("low_level_expanded", r.stats.lowLevelExpanded);
   o.add("low_level_searches", r.stats.lowLevelSearches);
+  if (r.stats.iterations >= 0) {  // an anytime solver
+    if (r.stats.initialSoc >= 0)
+      o.add("initial_soc", r.stats.initialSoc).add("initial_runtime_s", r.stats.initialRuntimeSeconds);
+    else
+      o.null("initial_soc").null("initial_runtime_s");
+    o.add("iterations", r.stats.iterations).add("repair_iterations", r.stats.repairIterations);
+  }
   o.add("validated", r.validated);
   if (!r.message.empty()) o.add("message", r.message);
   return o.str();
@@ -188,6 +200,7 @@ int runSolve(int argc, char** argv, int first) {
   args.option("--plan-format");
   args.option("--ccbs-log");
   args.flag("--stats-json");
+  args.flag("--progress");
   args.flag("--help", "-h");
   args.parse(argc, argv, first);
   if (args.has("--help")) {
@@ -223,6 +236,10 @@ int runSolve(int argc, char** argv, int first) {
 
   std::optional<roadmaps::Scene> scene;  // read once: it may come through a pipe
   const Problem problem = loadProblem(args, SceneWithoutRoadmap::BuildOne, &scene);
+  if (args.has("--progress"))
+    solver->setProgressCallback([](const SolveProgress& p) {
+      std::fprintf(stderr, "progress %.3f %.17g\n", p.elapsedSeconds, p.soc);
+    });
   const Deadline deadline = Deadline::in(timeLimit).withMemoryLimit(memoryLimit);
   SolveResult result = runSolver(*solver, problem, deadline);
   keepUntilExit(solver);  // its search is freed by the operating system, after the output

@@ -33,11 +33,13 @@ std::unique_ptr<Solver> makeSolver(const std::string& name, const SolverParams& 
 }
 
 SolveResult solve(const Problem& problem, const std::string& solver, double timeLimitSeconds,
-                  const SolverParams& params, double memoryLimitMegabytes) {
+                  const SolverParams& params, double memoryLimitMegabytes,
+                  const SolveProgressCallback& progress) {
   if (!(timeLimitSeconds > 0)) throw std::invalid_argument("the time limit must be > 0 seconds");
   if (!(memoryLimitMegabytes >= 0))
     throw std::invalid_argument("the memory limit must be >= 0 MB (0: unlimited)");
   auto s = makeSolver(solver, params);
+  s->setProgressCallback(progress);
   const Deadline deadline = Deadline::in(timeLimitSeconds).withMemoryLimit(memoryLimitMegabytes);
   SolveResult result = runSolver(*s, problem, deadline);
   // Shapes are validated by the geometry module; without it the plan stays unvalidated.

@@ -39,9 +39,11 @@ std::unique_ptr<Solver> makeSolver(const std::string& name, const SolverParams& 
 /// A solved plan is checked by the independent validator (mapf::validate) before it is
 /// returned: result.validated says it passed; a plan the validator rejects comes back as
 /// status error with the finding as its message. Shaped agents are validated only when the
-/// geometry module is registered.
+/// geometry module is registered. `progress`, when set, is called with the sum of costs each
+/// time an anytime solver (sipp-lns) improves its plan, and once with the final cost for the
+/// other solvers (Solver::setProgressCallback).
 SolveResult solve(const Problem& problem, const std::string& solver = "cbs",
                   double timeLimitSeconds = 60, const SolverParams& params = {},
-                  double memoryLimitMegabytes = 0);
+                  double memoryLimitMegabytes = 0, const SolveProgressCallback& progress = {});
 
 }  // namespace mapf

@@ -7,6 +7,7 @@
 #include <mapf/solvers/icts.hpp>
 #include <mapf/solvers/joint_state_search.hpp>
 #include <mapf/solvers/prioritized.hpp>
+#include <mapf/solvers/sipp_lns.hpp>
 #include <mapf/solvers/sipp_pp.hpp>
 #include <mapf/solvers/solver.hpp>
 
@@ -25,6 +26,7 @@ void registerBuiltinSolvers() {
   registerCbsh();
   registerIcts();
   registerSippPp();
+  registerSippLns();
 }
 
 }  // namespace mapf

@@ -65,8 +65,11 @@ double Solver::doubleParam(const std::string& name) const {
 }
 
 SolveResult runSolver(Solver& solver, const Problem& problem, const Deadline& deadline) {
+  const long long reports = solver.progressReports();
   SolveResult result = solver.solve(problem, deadline);
   if (result.stats.runtimeSeconds <= 0) result.stats.runtimeSeconds = deadline.elapsedSeconds();
+  if (result.status == SolveStatus::Solved && solver.progressReports() == reports)
+    solver.reportProgress({result.stats.runtimeSeconds, result.costs.soc});
   if (result.status == SolveStatus::Timeout && deadline.outOfMemory()) {
     char limit[64];
     std::snprintf(limit, sizeof limit, "%g", deadline.memoryLimitMegabytes());

@@ -34,7 +34,23 @@ struct SolveStats {
   long long lowLevelExpanded = 0;  ///< low-level (single-agent) search nodes expanded
   long long lowLevelSearches = 0;  ///< low-level searches run
   double runtimeSeconds = 0;       ///< wall-clock time of the run
+  /// Anytime solvers (sipp-lns; -1 for the others): the sum of costs of the first plan found,
+  /// the seconds it took, the improvement iterations run after it and the repair iterations
+  /// run before it (0 when the first plan needed no repair).
+  double initialSoc = -1;
+  double initialRuntimeSeconds = -1;
+  long long iterations = -1;
+  long long repairIterations = -1;
 };
+
+/// A plan's cost as an anytime solver improves it (Solver::setProgressCallback): seconds
+/// since the run began and the plan's sum of costs.
+struct SolveProgress {
+  double elapsedSeconds = 0;
+  double soc = 0;
+};
+/// Called once per improvement, from the solver's thread, while it runs.
+using SolveProgressCallback = std::function<void(const SolveProgress&)>;
 
 /// What a solver returns.
 struct SolveResult {
@@ -84,6 +100,17 @@ class Solver {
   void setParam(const std::string& name, const std::string& value);
   /// A parameter's current value as text; throws std::invalid_argument for unknown names.
   std::string param(const std::string& name) const;
+  /// Calls `callback` with the sum of costs each time the plan improves (anytime solvers,
+  /// during solve); runSolver reports a solved run's final cost once when the solver
+  /// reported nothing. An empty callback: no reports.
+  void setProgressCallback(SolveProgressCallback callback) { progress_ = std::move(callback); }
+  /// How many reports this solver has made (to the callback or not).
+  long long progressReports() const { return progressReports_; }
+  /// Reports a plan's cost (what anytime solvers call; runSolver for the others).
+  void reportProgress(const SolveProgress& p) {
+    ++progressReports_;
+    if (progress_) progress_(p);
+  }
 
  protected:
   /// Declares a parameter (in the constructor of a solver) with the values it accepts; its
@@ -112,11 +139,14 @@ class Solver {
   std::map<std::string, ParamDomain> domains_;
   std::map<std::string, std::string> values_;
   std::shared_ptr<void> kept_;  // the last run's search state (keep)
+  SolveProgressCallback progress_;
+  long long progressReports_ = 0;
 };
 
 /// Runs `solver` on `problem` until `deadline`, naming the limit that stopped it: a run that
 /// timed out because the deadline's memory budget was exceeded has status OutOfMemory (the
 /// solvers themselves only see an expired deadline). Sets the runtime when the solver did not.
+/// A solved run whose solver reported no progress reports its final sum of costs once.
 SolveResult runSolver(Solver& solver, const Problem& problem, const Deadline& deadline);
 
 /// Makes a new solver with default parameters.

@@ -1,0 +1,485 @@
+#include <mapf/solvers/sipp_lns.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <random>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <mapf/continuous/conflicts.hpp>
+#include <mapf/solvers/sipp_pp_search.hpp>
+
+namespace mapf {
+
+namespace {
+
+enum class Kind { Agent = 0, Random = 1, Map = 2 };
+constexpr int kKinds = 3;
+
+struct LnsOptions {
+  SippPpOptions initial;
+  std::string kind = "adaptive";  // agent, random, map or adaptive
+  int neighborhood = 8;
+  long long iterations = 0;  // 0: until the time limit
+  double initialShare = 0.25;
+  unsigned long long seed = 0;
+};
+
+// ALNS (Ropke & Pisinger 2006, as in MAPF-LNS): each kind's weight moves towards the
+// improvement its neighbourhoods gave by this factor.
+constexpr double kReaction = 0.1;
+// ... and stays above this share of the largest, so that every kind is still tried.
+constexpr double kWeightFloor = 0.01;
+// Map neighbourhoods look at most at this many vertices around their centre.
+constexpr int kMapVertices = 4096;
+
+class SippLnsSearch {
+ public:
+  SippLnsSearch(const Problem& p, const LnsOptions& o, const Deadline& d,
+                std::function<void(double)> report)
+      : problem_(p), opt_(o), deadline_(d), n_(p.numAgents()), report_(std::move(report)),
+        rng_(o.seed) {}
+
+  SolveResult run();
+
+ private:
+  // The first plan: sipp-pp's orders, then the repair; false when the time ran out.
+  bool firstPlan(std::string& why);
+  bool repair(std::string& why);
+  void improve();
+
+  std::vector<int> neighbourhood(Kind kind);
+  std::vector<int> agentNeighbourhood();
+  std::vector<int> randomNeighbourhood(std::vector<int> n);
+  std::vector<int> mapNeighbourhood();
+  // Adds random agents (not yet in n) until n has `size` agents.
+  void fillRandomly(std::vector<int>& n, int size);
+  // Replans the agents of n (a random order) against all others: true when every one found a
+  // path (in `fresh`); with `fallback`, an agent that finds none takes its shortest path and
+  // only a timeout fails.
+  bool replan(const std::vector<int>& n, std::map<int, TimedPath>& fresh, bool fallback);
+
+  // Agents whose paths visit vertex v (the neighbourhoods' spatial index).
+  void index(int agent, bool add);
+  double cost(int a) const { return paths()[a].empty() ? 0 : paths()[a].back().t; }
+  const std::vector<TimedPath>& paths() const { return pp_->paths(); }
+  // The agents colliding with `a` in the current plan (the table holds all of it).
+  std::set<int> collisionsOf(int a);
+
+  const Problem& problem_;
+  LnsOptions opt_;
+  const Deadline& deadline_;
+  int n_;
+  std::function<void(double)> report_;
+  std::mt19937_64 rng_;
+  std::unique_ptr<SippPpSearch> pp_;
+  std::vector<std::vector<int>> visitors_;  // per vertex
+  std::vector<char> inSet_;                 // scratch: membership of a neighbourhood
+  std::set<int> tabu_;                      // agent neighbourhoods' centres since the last gain
+  double soc_ = 0;
+  long long iterations_ = 0;
+  long long repairIterations_ = 0;
+};
+
+void SippLnsSearch::index(int agent, bool add) {
+  for (const Waypoint& w : paths()[agent]) {
+    std::vector<int>& list = visitors_[w.v];
+    auto it = std::find(list.begin(), list.end(), agent);
+    if (add && it == list.end()) list.push_back(agent);
+    if (!add && it != list.end()) list.erase(it);
+  }
+}
+
+void SippLnsSearch::fillRandomly(std::vector<int>& n, int size) {
+  size = std::min(size, n_);
+  for (int a : n) inSet_[a] = 1;
+  std::uniform_int_distribution<int> any(0, n_ - 1);
+  while (static_cast<int>(n.size()) < size) {
+    const int a = any(rng_);
+    if (inSet_[a]) continue;
+    inSet_[a] = 1;
+    n.push_back(a);
+  }
+  for (int a : n) inSet_[a] = 0;
+}
+
+std::vector<int> SippLnsSearch::randomNeighbourhood(std::vector<int> n) {
+  fillRandomly(n, opt_.neighborhood);
+  return n;
+}
+
+// The agent most delayed over its single-agent shortest time, with the agents met on its
+// current and on its shortest path (those that delay it), a random choice of them when there
+// are more.
+std::vector<int> SippLnsSearch::agentNeighbourhood() {
+  int centre = -1;
+  for (int round = 0; round < 2 && centre < 0; ++round) {
+    double worst = 1e-9;
+    for (int a = 0; a < n_; ++a) {
+      const double delay = cost(a) - pp_->alone(a);
+      if (delay > worst && !tabu_.count(a)) {
+        worst = delay;
+        centre = a;
+      }
+    }
+    if (centre < 0) tabu_.clear();
+  }
+  if (centre < 0) return randomNeighbourhood({});  // no agent is delayed
+  tabu_.insert(centre);
+  std::vector<int> met;
+  inSet_[centre] = 1;
+  for (const TimedPath* p : {&paths()[centre], &pp_->alonePath(centre)})
+    for (const Waypoint& w : *p)
+      for (int b : visitors_[w.v])
+        if (!inSet_[b]) {
+          inSet_[b] = 1;
+          met.push_back(b);
+        }
+  inSet_[centre] = 0;
+  for (int b : met) inSet_[b] = 0;
+  std::shuffle(met.begin(), met.end(), rng_);
+  if (static_cast<int>(met.size()) > opt_.neighborhood - 1) met.resize(opt_.neighborhood - 1);
+  met.insert(met.begin(), centre);
+  return randomNeighbourhood(std::move(met));
+}
+
+// The agents whose paths visit the vertices nearest to a random vertex, breadth first.
+std::vector<int> SippLnsSearch::mapNeighbourhood() {
+  const Graph& g = problem_.g();
+  std::uniform_int_distribution<int> anyVertex(0, g.numVertices() - 1);
+  std::vector<int> n;
+  std::vector<VertexId> queue{anyVertex(rng_)};
+  std::set<VertexId> seen{queue[0]};
+  for (size_t q = 0; q < queue.size() && q < static_cast<size_t>(kMapVertices); ++q) {
+    for (int b : visitors_[queue[q]])
+      if (!inSet_[b] && static_cast<int>(n.size()) < opt_.neighborhood) {
+        inSet_[b] = 1;
+        n.push_back(b);
+      }
+    if (static_cast<int>(n.size()) >= opt_.neighborhood) break;
+    for (const Edge& e : g.neighbors(queue[q]))
+      if (seen.insert(e.to).second) queue.push_back(e.to);
+  }
+  for (int b : n) inSet_[b] = 0;
+  return randomNeighbourhood(std::move(n));
+}
+
+std::vector<int> SippLnsSearch::neighbourhood(Kind kind) {
+  switch (kind) {
+    case Kind::Agent:
+      return agentNeighbourhood();
+    case Kind::Map:
+      return mapNeighbourhood();
+    case Kind::Random:
+      break;
+  }
+  return randomNeighbourhood({});
+}
+
+bool SippLnsSearch::replan(const std::vector<int>& n, std::map<int, TimedPath>& fresh,
+                           bool fallback) {
+  std::vector<int> order = n;
+  std::shuffle(order.begin(), order.end(), rng_);
+  for (int a : order) inSet_[a] = 1;
+  pp_->clearReservations(order);
+  for (int b = 0; b < n_; ++b)
+    if (!inSet_[b]) pp_->reserve(b, paths()[b]);
+  for (int a : order) inSet_[a] = 0;
+  for (int a : order) {
+    if (deadline_.expired()) return false;
+    SippResult r = pp_->planAgent(a);
+    if (r.status == SippResult::Status::Timeout) return false;
+    if (r.status != SippResult::Status::Found) {
+      if (!fallback) return false;
+      r.path = pp_->alonePath(a);
+      if (r.path.empty()) return false;  // (timed out)
+    }
+    pp_->reserve(a, r.path);
+    fresh[a] = std::move(r.path);
+  }
+  return true;
+}
+
+std::set<int> SippLnsSearch::collisionsOf(int a) {
+  const ReservationTable& table = pp_->table();
+  const TimedPath& p = paths()[a];
+  std::set<int> near;
+  auto add = [&](const std::vector<int>& segments) {
+    for (int s : segments)
+      if (table.segment(s).agent != a) near.insert(table.segment(s).agent);
+  };
+  for (size_t k = 0; k < p.size(); ++k) {
+    add(table.nearVertex(p[k].v));
+    if (k + 1 < p.size() && p[k + 1].v != p[k].v) add(table.nearEdge(table.edgeOf(p[k].v, p[k + 1].v)));
+  }
+  std::set<int> colliding;
+  for (int b : near)
+    if (firstConflict(a, p, b, paths()[b], problem_.g(), pp_->geometry())) colliding.insert(b);
+  return colliding;
+}
+
+bool SippLnsSearch::repair(std::string& why) {
+  std::vector<TimedPath>& paths = pp_->paths();
+  // The colliding first plan: the last order's agents up to its failure are reserved.
+  std::vector<int> rest;
+  for (int a = 0; a < n_; ++a)
+    if (paths[a].empty()) rest.push_back(a);
+  std::shuffle(rest.begin(), rest.end(), rng_);
+  for (int a : rest) {
+    if (deadline_.expired()) return false;
+    SippResult r = pp_->planAgent(a);
+    if (r.status == SippResult::Status::Timeout) return false;
+    paths[a] = r.status == SippResult::Status::Found ? std::move(r.path) : pp_->alonePath(a);
+    if (paths[a].empty()) return false;  // (timed out)
+    pp_->reserve(a, paths[a]);
+  }
+  // Its collisions, as pairs (the table holds every path).
+  std::vector<std::set<int>> collisions(n_);
+  long long pairs = 0;
+  for (int a = 0; a < n_; ++a) {
+    if (deadline_.expired()) return false;
+    collisions[a] = collisionsOf(a);
+    pairs += static_cast<long long>(collisions[a].size());
+  }
+  pairs /= 2;
+  while (pairs > 0) {
+    if (deadline_.expired()) {
+      why = "time limit reached while repairing the first plan (" + std::to_string(pairs) +
+            " colliding pairs of agents left)";
+      return false;
+    }
+    ++repairIterations_;
+    // A colliding agent, its partners and other colliding agents.
+    std::vector<int> colliding;
+    for (int a = 0; a < n_; ++a)
+      if (!collisions[a].empty()) colliding.push_back(a);
+    const int centre = colliding[std::uniform_int_distribution<size_t>(0, colliding.size() - 1)(rng_)];
+    std::vector<int> partners(collisions[centre].begin(), collisions[centre].end());
+    std::shuffle(partners.begin(), partners.end(), rng_);
+    std::shuffle(colliding.begin(), colliding.end(), rng_);
+    std::vector<int> n{centre};
+    inSet_[centre] = 1;
+    for (const std::vector<int>* from : {&partners, &colliding})
+      for (int b : *from)
+        if (!inSet_[b] && static_cast<int>(n.size()) < opt_.neighborhood) {
+          inSet_[b] = 1;
+          n.push_back(b);
+        }
+    for (int b : n) inSet_[b] = 0;
+    n = randomNeighbourhood(std::move(n));
+
+    std::map<int, TimedPath> fresh;
+    if (!replan(n, fresh, true)) continue;  // timed out: the loop ends
+    // The table now holds the new plan: only the pairs with an agent of n change.
+    std::map<int, TimedPath> old;
+    for (auto& [a, p] : fresh) {
+      old[a] = std::move(paths[a]);
+      paths[a] = std::move(p);
+    }
+    for (int a : n) inSet_[a] = 1;
+    auto pairsOf = [&](const std::vector<std::set<int>>& c) {
+      long long k = 0;
+      for (int a : n)
+        for (int b : c[a]) k += inSet_[b] ? 1 : 2;  // (pairs inside n are seen twice)
+      return k / 2;
+    };
+    const long long before = pairsOf(collisions);
+    std::vector<std::set<int>> now = collisions;
+    for (int a : n)
+      for (int b : now[a]) now[b].erase(a);
+    for (int a : n) {
+      now[a] = collisionsOf(a);
+      for (int b : now[a]) now[b].insert(a);
+    }
+    const long long after = pairsOf(now);
+    for (int a : n) inSet_[a] = 0;
+    if (after < before) {
+      collisions = std::move(now);
+      pairs += after - before;
+    } else {
+      for (auto& [a, p] : old) paths[a] = std::move(p);
+    }
+  }
+  return true;
+}
+
+bool SippLnsSearch::firstPlan(std::string& why) {
+  switch (pp_->searchOrders(why)) {
+    case SippPpSearch::Orders::Solved:
+      repairIterations_ = 0;
+      return true;
+    case SippPpSearch::Orders::Timeout:
+      return false;
+    case SippPpSearch::Orders::Failed:
+    case SippPpSearch::Orders::Bounded:
+      break;
+  }
+  why = "time limit reached";
+  return repair(why);
+}
+
+void SippLnsSearch::improve() {
+  std::vector<double> weights(kKinds, 1.0);
+  const std::map<std::string, Kind> kinds{
+      {"agent", Kind::Agent}, {"random", Kind::Random}, {"map", Kind::Map}};
+  std::vector<TimedPath>& paths = pp_->paths();
+  // No plan costs less than the sum of the single-agent shortest times: reached, it is optimal.
+  double lowerBound = 0;
+  for (int a = 0; a < n_; ++a) lowerBound += pp_->alone(a);
+  while (!deadline_.expired() && (opt_.iterations == 0 || iterations_ < opt_.iterations) &&
+         soc_ > lowerBound + 1e-9 * std::max(1.0, lowerBound)) {
+    ++iterations_;
+    Kind kind;
+    if (opt_.kind == "adaptive") {
+      std::discrete_distribution<int> pick(weights.begin(), weights.end());
+      kind = static_cast<Kind>(pick(rng_));
+    } else {
+      kind = kinds.at(opt_.kind);
+    }
+    const std::vector<int> n = neighbourhood(kind);
+    double before = 0;
+    for (int a : n) before += cost(a);
+    std::map<int, TimedPath> fresh;
+    const bool planned = replan(n, fresh, false);
+    double after = 0;
+    for (auto& [a, p] : fresh) after += p.back().t;
+    const double gain = planned ? before - after : 0;
+    double& w = weights[static_cast<int>(kind)];
+    w = kReaction * std::max(0.0, gain) + (1 - kReaction) * w;
+    const double top = *std::max_element(weights.begin(), weights.end());
+    for (double& x : weights) x = std::max(x, kWeightFloor * top);
+    if (!planned || !(gain > 1e-9 * std::max(1.0, soc_))) continue;  // restore (keep the old)
+    for (auto& [a, p] : fresh) {
+      index(a, false);
+      paths[a] = std::move(p);
+      index(a, true);
+    }
+    soc_ -= gain;
+    tabu_.clear();
+    report_(soc_);
+  }
+}
+
+SolveResult SippLnsSearch::run() {
+  SolveResult res;
+  pp_ = std::make_unique<SippPpSearch>(problem_, opt_.initial, deadline_);
+  auto finish = [&](SolveStatus status, std::string message) {
+    res.status = status;
+    res.message = std::move(message);
+    res.stats = pp_->stats();
+    res.stats.iterations = iterations_;
+    res.stats.repairIterations = repairIterations_;
+    return res;
+  };
+  std::string why;
+  switch (pp_->prepare(why)) {
+    case SippPpSearch::Prepared::Ready:
+      break;
+    case SippPpSearch::Prepared::Timeout:
+      return finish(SolveStatus::Timeout, why);
+    case SippPpSearch::Prepared::Infeasible:
+      return finish(SolveStatus::Infeasible, why);
+    case SippPpSearch::Prepared::Error:
+      return finish(SolveStatus::Error, "sipp-lns: " + why.substr(why.find(':') + 2));
+  }
+  inSet_.assign(n_, 0);
+  if (!firstPlan(why)) return finish(SolveStatus::Timeout, why);
+  visitors_.assign(problem_.g().numVertices(), {});
+  soc_ = 0;
+  for (int a = 0; a < n_; ++a) {
+    index(a, true);
+    soc_ += cost(a);
+  }
+  const double initialSoc = soc_, initialSeconds = deadline_.elapsedSeconds();
+  report_(soc_);
+  improve();
+
+  res.status = SolveStatus::Solved;
+  res.plan.paths = pp_->paths();
+  std::vector<VertexId> goals;
+  for (const Agent& a : problem_.agents) goals.push_back(a.goal);
+  res.costs = timedCosts(res.plan, problem_.g(), goals);
+  res.stats = pp_->stats();
+  res.stats.initialSoc = initialSoc;
+  res.stats.initialRuntimeSeconds = initialSeconds;
+  res.stats.iterations = iterations_;
+  res.stats.repairIterations = repairIterations_;
+  return res;
+}
+
+SippPpOrder orderOf(const std::string& v) {
+  if (v == "given") return SippPpOrder::Given;
+  if (v == "longest-first") return SippPpOrder::LongestFirst;
+  if (v == "random") return SippPpOrder::Random;
+  return SippPpOrder::ShortestFirst;
+}
+
+class SippLnsSolver : public Solver {
+ public:
+  SippLnsSolver() {
+    declareParam("order", "shortest-first",
+                 ParamDomain::oneOf({"given", "shortest-first", "longest-first", "random"}),
+                 "the first plan's priority order (as sipp-pp's)");
+    declareParam("seed", "0", ParamDomain::integer(0, 9007199254740992.0),  // 2^53: exact
+                 "seed of the restarts' orders, the neighbourhoods and the replanning orders");
+    declareParam("neighborhood", "8", ParamDomain::integer(2, 1e6),
+                 "agents replanned per iteration");
+    declareParam("neighborhood-kind", "adaptive",
+                 ParamDomain::oneOf({"adaptive", "agent", "random", "map"}),
+                 "how neighbourhoods are chosen: around the most delayed agent, at random, "
+                 "around a random vertex, or adaptive (weights by recent improvements)");
+    declareParam("iterations", "0", ParamDomain::integer(0, 9007199254740992.0),
+                 "at most this many improvement iterations (0: until the time limit)");
+    declareParam("initial-orders", "0", ParamDomain::integer(0, 9007199254740992.0),
+                 "at most this many priority orders for the first plan before the repair (0: "
+                 "no bound but initial-share)");
+    declareParam("initial-share", "0.25", ParamDomain::real(0, 1),
+                 "share of the time limit the first plan's orders may take before the repair");
+  }
+  std::string name() const override { return "sipp-lns"; }
+  std::string description() const override {
+    return "anytime large neighbourhood search in continuous time: sipp-pp's first plan "
+           "(repaired when its orders fail), then neighbourhoods replanned by SIPP while the "
+           "sum of costs drops (discs, point agents, shapes); suboptimal, incomplete";
+  }
+  bool optimal() const override { return false; }
+
+  SolveResult solve(const Problem& problem, const Deadline& deadline) override {
+    LnsOptions o;  // (the values were checked when they were set)
+    o.initial.order = orderOf(param("order"));
+    o.seed = static_cast<unsigned long long>(doubleParam("seed"));
+    o.initial.seed = o.seed;
+    o.initial.restarts = true;
+    o.initial.maxOrders = static_cast<long long>(doubleParam("initial-orders"));
+    o.kind = param("neighborhood-kind");
+    o.neighborhood = static_cast<int>(doubleParam("neighborhood"));
+    o.iterations = static_cast<long long>(doubleParam("iterations"));
+    const double share = doubleParam("initial-share");
+    o.initial.orderSeconds = deadline.elapsedSeconds() + share * deadline.remainingSeconds();
+    if (std::isnan(o.initial.orderSeconds)) o.initial.orderSeconds = kInf;  // (0 x inf)
+    if (std::string why = sippPpRefusal(problem, "sipp-lns"); !why.empty())
+      return mapf::refusal(why);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto report = [this, &deadline](double soc) {
+      reportProgress({deadline.elapsedSeconds(), soc});
+    };
+    SolveResult res = keep(std::make_unique<SippLnsSearch>(problem, o, deadline, report)).run();
+    res.stats.runtimeSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return res;
+  }
+};
+
+}  // namespace
+
+void registerSippLns() {
+  registerSolver("sipp-lns", [] { return std::make_unique<SippLnsSolver>(); });
+}
+
+}  // namespace mapf

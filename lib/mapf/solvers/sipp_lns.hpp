@@ -1,0 +1,41 @@
+#pragma once
+// sipp-lns: anytime large neighbourhood search in continuous time (MAPF-LNS, Li et al. 2021;
+// its repair of a colliding first plan after MAPF-LNS2, Li et al. 2022), on the pieces of
+// sipp-pp (sipp_pp_search.hpp): continuous SIPP against the exact swept-volume reservations of
+// the other agents, for discs of any radius and speed, point agents and shapes, 2D and 3D.
+//
+// 1. First plan: sipp-pp's priority orders (parameter order, then its restarts) for at most a
+//    share of the time (parameter initial-share) or a number of orders (initial-orders).
+// 2. Repair, when no order succeeded within that. A simplification of MAPF-LNS2: the agents
+//    of the last order that found no path, and the rest of that order, are planned by SIPP
+//    against the reservations of those planned so far; an agent that still finds none takes
+//    its single-agent shortest path (ignoring the others), so the plan has collisions. Then,
+//    repeatedly, a neighbourhood of colliding agents (one of them, the agents it collides
+//    with, other colliding agents) is replanned in a random order against the reservations
+//    of all the others, each agent by SIPP or, when SIPP finds no path, its shortest path
+//    again; the new paths are kept when the number of colliding pairs drops. MAPF-LNS2
+//    replans with a SIPP that minimises the number of collisions (soft reservations); this
+//    one does not: an agent either avoids every other agent or ignores them all.
+// 3. Improvement until the time limit (or parameter iterations): a neighbourhood of
+//    `neighborhood` agents is removed and replanned by SIPP in a random order against the
+//    reservations of all the others; the new paths are kept when the sum of costs drops,
+//    otherwise the old ones are restored. It stops early when the sum of costs reaches the
+//    sum of the single-agent shortest times (no plan costs less). Neighbourhoods (parameter neighborhood-kind):
+//    agent: the agent with the largest delay over its single-agent shortest time (not
+//    chosen since the last improvement) and agents whose paths visit the vertices of its
+//    current or its shortest path; random: agents drawn at random; map: the agents whose
+//    paths visit the vertices nearest (breadth first) to a random vertex; adaptive (default):
+//    one of the three drawn by weights that follow each kind's recent improvements (ALNS).
+// Every accepted plan is collision-free (each replanned agent avoids all the others'
+// reservations, its rest at the target included), so the best plan is always the current
+// one. Randomness from parameter seed: with a bound on iterations and time to spare, a
+// seed gives one plan. Status: solved when a plan was found (not proven optimal), timeout
+// when none, infeasible only when proven (as sipp-pp). Rules as sipp-pp.
+#include <mapf/solvers/solver.hpp>
+
+namespace mapf {
+
+/// Registers "sipp-lns".
+void registerSippLns();
+
+}  // namespace mapf
