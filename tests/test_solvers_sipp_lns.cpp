@@ -267,15 +267,16 @@ TEST(SolversSippLns, RepairsAFirstPlanWhoseOrderFails) {
 }
 
 TEST(SolversSippLns, RepairsAFleetOnARoadmap) {
-  // The sparse Continuous-CBS roadmap with large discs and one priority order: the repair
-  // must resolve whatever the order could not plan.
+  // The sparse Continuous-CBS roadmap with 40 large discs and one priority order: each of
+  // these orders fails, and the repair resolves the collisions of the plan it leaves.
   Problem p = loadRoadmapProblem(benchmarkData("ccbs/Instances/roadmaps/sparse/map.xml"),
-                                 benchmarkData("ccbs/Instances/roadmaps/sparse/1_task.xml"), 60);
+                                 benchmarkData("ccbs/Instances/roadmaps/sparse/1_task.xml"), 40);
   for (Agent& a : p.agents) a.radius = kDisc;
-  for (const std::string order : {"given", "shortest-first", "longest-first"}) {
+  for (const std::string order : {"given", "shortest-first", "random"}) {
     SCOPED_TRACE(order);
     const LnsRun run = runLns(p, {{"order", order}, {"initial-orders", "1"}});
     expectValid(p, run);
+    EXPECT_GT(run.result.stats.repairIterations, 0);
   }
 }
 

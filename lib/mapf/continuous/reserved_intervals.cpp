@@ -48,6 +48,7 @@ void ReservedIntervals::update(VertexId v, VertexEntry& entry) {
   const size_t before = entry.unsafe.size();
   for (int k = entry.seen; k < size; ++k) {
     const ReservedSegment& s = table_.segment(near[k]);
+    if (ignored_ && (*ignored_)[s.agent]) continue;
     const TimeInterval iv = geometry_.presenceOverlap(s.agent, s.motion, agent_, at);
     if (!iv.empty()) entry.unsafe.push_back(iv);
   }
@@ -86,6 +87,7 @@ void ReservedIntervals::update(VertexId from, int e, EdgeEntry& entry) {
   const size_t before = entry.unsafe.size();
   for (int k = entry.seen; k < size; ++k) {
     const ReservedSegment& s = table_.segment(near[k]);
+    if (ignored_ && (*ignored_)[s.agent]) continue;
     const TimeInterval iv = geometry_.unsafeStarts(agent_, move, s.agent, s.motion);
     if (!iv.empty()) entry.unsafe.push_back(iv);
   }

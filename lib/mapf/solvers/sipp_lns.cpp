@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -71,6 +72,13 @@ class SippLnsSearch {
   const std::vector<TimedPath>& paths() const { return pp_->paths(); }
   // The agents colliding with `a` in the current plan (the table holds all of it).
   std::set<int> collisionsOf(int a);
+  // The agents that path p of agent a collides with (the others' paths by pathOf, all in the
+  // table), each with whether the first collision is with its rest at its target.
+  std::vector<std::pair<int, bool>> collisions(int a, const TimedPath& p,
+                                               const std::function<const TimedPath&(int)>& pathOf);
+  // For an agent that finds no path around all the others: a path around all but those
+  // resting on its shortest path, or all but those its shortest path meets, or that path.
+  SippResult fewerCollisions(int a, const std::map<int, TimedPath>& fresh);
 
   const Problem& problem_;
   LnsOptions opt_;
@@ -197,8 +205,8 @@ bool SippLnsSearch::replan(const std::vector<int>& n, std::map<int, TimedPath>& 
     if (r.status == SippResult::Status::Timeout) return false;
     if (r.status != SippResult::Status::Found) {
       if (!fallback) return false;
-      r.path = pp_->alonePath(a);
-      if (r.path.empty()) return false;  // (timed out)
+      r = fewerCollisions(a, fresh);
+      if (r.status != SippResult::Status::Found) return false;  // (timed out)
     }
     pp_->reserve(a, r.path);
     fresh[a] = std::move(r.path);
@@ -206,9 +214,9 @@ bool SippLnsSearch::replan(const std::vector<int>& n, std::map<int, TimedPath>& 
   return true;
 }
 
-std::set<int> SippLnsSearch::collisionsOf(int a) {
+std::vector<std::pair<int, bool>> SippLnsSearch::collisions(
+    int a, const TimedPath& p, const std::function<const TimedPath&(int)>& pathOf) {
   const ReservationTable& table = pp_->table();
-  const TimedPath& p = paths()[a];
   std::set<int> near;
   auto add = [&](const std::vector<int>& segments) {
     for (int s : segments)
@@ -218,10 +226,47 @@ std::set<int> SippLnsSearch::collisionsOf(int a) {
     add(table.nearVertex(p[k].v));
     if (k + 1 < p.size() && p[k + 1].v != p[k].v) add(table.nearEdge(table.edgeOf(p[k].v, p[k + 1].v)));
   }
-  std::set<int> colliding;
+  std::vector<std::pair<int, bool>> colliding;
   for (int b : near)
-    if (firstConflict(a, p, b, paths()[b], problem_.g(), pp_->geometry())) colliding.insert(b);
+    if (auto c = firstConflict(a, p, b, pathOf(b), problem_.g(), pp_->geometry()))
+      colliding.push_back({b, c->sj.t1 == kInf});
   return colliding;
+}
+
+std::set<int> SippLnsSearch::collisionsOf(int a) {
+  std::set<int> agents;
+  for (auto [b, rest] : collisions(a, paths()[a], [this](int b) -> const TimedPath& { return paths()[b]; }))
+    agents.insert(b);
+  return agents;
+}
+
+SippResult SippLnsSearch::fewerCollisions(int a, const std::map<int, TimedPath>& fresh) {
+  SippResult r;
+  r.path = pp_->alonePath(a);
+  if (r.path.empty()) {  // (timed out)
+    r.status = SippResult::Status::Timeout;
+    return r;
+  }
+  r.status = SippResult::Status::Found;
+  auto pathOf = [&](int b) -> const TimedPath& {
+    auto it = fresh.find(b);
+    return it != fresh.end() ? it->second : paths()[b];
+  };
+  const std::vector<std::pair<int, bool>> met = collisions(a, r.path, pathOf);
+  std::vector<char> ignored(n_, 0);
+  bool blockers = false;
+  for (auto [b, rest] : met)
+    if (rest) ignored[b] = blockers = 1;
+  for (int round = blockers ? 0 : 1; round < 2; ++round) {
+    if (round == 1) {
+      if (met.empty()) break;
+      for (auto [b, rest] : met) ignored[b] = 1;
+    }
+    SippResult some = pp_->planAgentIgnoring(a, ignored);
+    if (some.status == SippResult::Status::Timeout) return some;
+    if (some.status == SippResult::Status::Found) return some;
+  }
+  return r;
 }
 
 bool SippLnsSearch::repair(std::string& why) {
@@ -234,9 +279,9 @@ bool SippLnsSearch::repair(std::string& why) {
   for (int a : rest) {
     if (deadline_.expired()) return false;
     SippResult r = pp_->planAgent(a);
-    if (r.status == SippResult::Status::Timeout) return false;
-    paths[a] = r.status == SippResult::Status::Found ? std::move(r.path) : pp_->alonePath(a);
-    if (paths[a].empty()) return false;  // (timed out)
+    if (r.status == SippResult::Status::NoPath) r = fewerCollisions(a, {});
+    if (r.status != SippResult::Status::Found) return false;  // (timed out)
+    paths[a] = std::move(r.path);
     pp_->reserve(a, paths[a]);
   }
   // Its collisions, as pairs (the table holds every path).

@@ -246,6 +246,21 @@ SippResult SippPpSearch::planAgent(int agent) {
   return r;
 }
 
+SippResult SippPpSearch::planAgentIgnoring(int agent, const std::vector<char>& ignored) {
+  const Agent& ag = problem_.agents[agent];
+  const SpeedClass& c = classes_[classOf_[agent]];
+  ReservedIntervals some(*table_, problem_.g(), *graphs_[c.graph], *geometry_, c.speed);
+  some.setAgent(agent);
+  some.ignore(&ignored);
+  GoalDistances& dist = *distances_[graphOf_[agent]];
+  dist.reset(ag.goal, ag.start);
+  SippResult r = sipps_[graphOf_[agent]]->plan(ag.start, ag.goal, ag.speed, dist, some, deadline_);
+  ++stats_.lowLevelSearches;
+  stats_.lowLevelExpanded += r.expanded;
+  stats_.expanded += r.expanded;
+  return r;
+}
+
 const TimedPath& SippPpSearch::alonePath(int agent) {
   if (alonePaths_.empty()) alonePaths_.assign(n_, {});
   if (alonePaths_[agent].empty()) {

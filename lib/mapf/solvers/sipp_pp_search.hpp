@@ -64,6 +64,8 @@ class SippPpSearch {
   void reserve(int agent, const TimedPath& path) { table_->reserve(agent, path); }
   /// Plans `agent` by SIPP against the current reservations (not reserving it).
   SippResult planAgent(int agent);
+  /// The same, leaving out the reservations of the agents b with ignored[b] != 0.
+  SippResult planAgentIgnoring(int agent, const std::vector<char>& ignored);
   /// The agent's shortest path ignoring every other agent (computed once).
   const TimedPath& alonePath(int agent);
   /// The agent's single-agent shortest time.
