@@ -4,13 +4,17 @@
 # first N agents of each MovingAI random scenario).
 #
 # Usage: bench/fleet.sh [--agents A,B,...] [--scens 1,2,...] [--time SEC] [--neighborhood K]
-#                       [--map NAME] [--param KEY=VALUE]...
+#                       [--map NAME] [--param KEY=VALUE]... [--solver NAME] [--curve]
 #   --agents LIST   agent counts (default 100,200,500,1000)
 #   --scens LIST    scenario numbers of MAP-random-N.scen (default 1)
 #   --time SEC      time limit per run (default 60)
 #   --neighborhood K  grid moves (default 8)
 #   --map NAME      a MovingAI map of MAPF_DATA/movingai/maps (default den520d)
-#   --param K=V     a sipp-pp parameter (repeatable), e.g. --param order=longest-first
+#   --param K=V     a solver parameter (repeatable), e.g. --param order=longest-first
+#   --solver NAME   sipp-pp (default) or sipp-lns (anytime: the rows also show its first
+#                   plan's soc / lower bound and its iterations)
+#   --curve         (sipp-lns) after each row, the sum of costs as it fell (mapf solve
+#                   --progress): seconds, soc, soc / lower bound
 # Environment:
 #   MAPF_BIN   mapf binary (default build/mapf, built in Release if missing)
 #   MAPF_DATA  the data folder (see bench/data-dir.sh): movingai/maps and movingai/scen-random
@@ -35,6 +39,7 @@ import json, os, subprocess, sys, tempfile, time
 mapf_bin, data = sys.argv[1], sys.argv[2]
 args = sys.argv[3:]
 agents, scens, limit, k, mapname, params = [100, 200, 500, 1000], [1], 60.0, 8, "den520d", []
+solver, curve = "sipp-pp", False
 i = 0
 while i < len(args):
     a = args[i]
@@ -44,6 +49,8 @@ while i < len(args):
     elif a == "--neighborhood": k = int(args[i + 1]); i += 2
     elif a == "--map": mapname = args[i + 1]; i += 2
     elif a == "--param": params.append(args[i + 1]); i += 2
+    elif a == "--solver": solver = args[i + 1]; i += 2
+    elif a == "--curve": curve = True; i += 1
     else: sys.exit("bench/fleet.sh: unknown argument " + a)
 
 RADIUS = "0.35355339059327373"  # sqrt(2)/4
@@ -60,7 +67,9 @@ def optimal_lengths(scen):
 
 def run(scen, n):
     cmd = [mapf_bin, "solve", "-m", mp, "-a", scen, "-k", str(n), "--neighborhood", str(k),
-           "--radius", RADIUS, "--solver", "sipp-pp", "--time-limit", str(limit), "--stats-json"]
+           "--radius", RADIUS, "--solver", solver, "--time-limit", str(limit), "--stats-json"]
+    if curve:
+        cmd.append("--progress")
     for p in params:
         cmd += ["--param", p]
     # The child's own CPU time and peak memory (os.wait4), stderr through a file.
@@ -75,10 +84,11 @@ def run(scen, n):
         err = errf.read()
     return out, err, wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024
 
-print(f"sipp-pp on {mapname}, {k} neighbours, radius sqrt(2)/4, {limit:g} s limit"
+anytime = solver == "sipp-lns"
+print(f"{solver} on {mapname}, {k} neighbours, radius sqrt(2)/4, {limit:g} s limit"
       + (", " + " ".join(params) if params else ""))
 header = f"{'scen':>4} {'agents':>6} {'status':>8} {'solve_s':>8} {'wall_s':>8} {'cpu_s':>8} {'mem_mb':>7} " \
-         f"{'soc':>11} {'lower_bd':>11} {'soc/lb':>7}"
+         f"{'soc':>11} {'lower_bd':>11} {'soc/lb':>7}" + (f" {'init/lb':>7} {'iters':>7}" if anytime else "")
 print(header)
 print("-" * len(header))
 for s in scens:
@@ -104,6 +114,17 @@ for s in scens:
         soc_text = f"{soc:>11.2f}" if soc is not None else f"{'-':>11}"
         ratio = f"{soc / lb:>7.4f}" if soc is not None else f"{'-':>7}"
         solve = js.get("runtime_s", 0)
+        extra = ""
+        if anytime:
+            init = js.get("initial_soc")
+            extra = (f" {init / lb:>7.4f}" if init is not None else f" {'-':>7}") + \
+                    f" {js.get('iterations', 0):>7}"
         print(f"{s:>4} {n:>6} {status:>8} {solve:>8.2f} {wall:>8.2f} {cpu:>8.2f} {mem:>7.0f} {soc_text} "
-              f"{lb:>11.2f} {ratio}", flush=True)
+              f"{lb:>11.2f} {ratio}{extra}", flush=True)
+        if curve:
+            for line in err.splitlines():
+                parts = line.split()
+                if len(parts) == 3 and parts[0] == "progress":
+                    t, c = float(parts[1]), float(parts[2])
+                    print(f"       curve {t:>8.3f} s {c:>11.2f} {c / lb:>7.4f}", flush=True)
 EOF
