@@ -13,9 +13,10 @@ Vector3 along(Vector3 p, Vector3 d, double s) { return {p.x + s * d.x, p.y + s *
 double dot(Vector3 a, Vector3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 double norm(Vector3 a) { return std::sqrt(dot(a, a)); }
 
-// Distance between segments p0-p1 and q0-q1 (either may be a point): the clamped closest
-// points (Ericson, Real-Time Collision Detection, 5.1.9).
-double segmentDistance(Vector3 p0, Vector3 p1, Vector3 q0, Vector3 q1) {
+}  // namespace
+
+// The clamped closest points (Ericson, Real-Time Collision Detection, 5.1.9).
+double ReservationTable::segmentDistance(Vector3 p0, Vector3 p1, Vector3 q0, Vector3 q1) {
   const Vector3 d1 = sub(p1, p0), d2 = sub(q1, q0), r = sub(p0, q0);
   const double a = dot(d1, d1), e = dot(d2, d2), f = dot(d2, r);
   double s = 0, t = 0;
@@ -42,14 +43,9 @@ double segmentDistance(Vector3 p0, Vector3 p1, Vector3 q0, Vector3 q1) {
   return norm(sub(along(p0, d1, s), along(q0, d2, t)));
 }
 
-// Slack on the filing distance: rounding, and point agents, whose reach is 0 (they interact
-// where they share a point, within kPointShareTolerance).
-constexpr double kFilingSlack = 1e-6;
-
-}  // namespace
 
 ReservationTable::ReservationTable(const Graph& g, std::vector<double> reach)
-    : g_(g), reach_(std::move(reach)) {
+    : g_(g), reach_(std::move(reach)), agentSegments_(reach_.size()) {
   for (double r : reach_) maxReach_ = std::max(maxReach_, r);
   const int n = g.numVertices();
   // Undirected edges.
@@ -115,17 +111,6 @@ int ReservationTable::edgeOf(VertexId from, VertexId to) const {
   return it != at.end() && it->first == to ? it->second : -1;
 }
 
-template <class F>
-void ReservationTable::forCells(const Box& b, F&& f) const {
-  auto index = [&](double v, double origin, int count) {
-    return std::clamp(static_cast<int>(std::floor((v - origin) / cell_)), 0, count - 1);
-  };
-  const int cx0 = index(b.xlo, x0_, nx_), cx1 = index(b.xhi, x0_, nx_);
-  const int cy0 = index(b.ylo, y0_, ny_), cy1 = index(b.yhi, y0_, ny_);
-  for (int y = cy0; y <= cy1; ++y)
-    for (int x = cx0; x <= cx1; ++x) f(static_cast<size_t>(y) * nx_ + x);
-}
-
 void ReservationTable::reserve(int agent, const TimedPath& path) {
   for (size_t k = 0; k < path.size(); ++k) {
     const bool last = k + 1 == path.size();
@@ -138,38 +123,37 @@ void ReservationTable::reserve(int agent, const TimedPath& path) {
     s.motion = DiscMotion{from, to, path[k].t, t1, 0};
     const int id = static_cast<int>(segments_.size());
     segments_.push_back(s);
+    live_.push_back(1);
+    ++numLive_;
+    agentSegments_[agent].push_back(id);
     file(id, s);
   }
 }
 
-void ReservationTable::file(int id, const ReservedSegment& s) {
-  const double range = reach_[s.agent] + maxReach_ + kFilingSlack;
-  const Vector3 p = s.motion.from, q = s.motion.to;
-  const Box box{std::min(p.x, q.x) - range, std::min(p.y, q.y) - range,
-                std::max(p.x, q.x) + range, std::max(p.y, q.y) + range};
-  if (++stamp_ == 0) {
-    std::fill(vertexSeen_.begin(), vertexSeen_.end(), 0);
-    std::fill(edgeSeen_.begin(), edgeSeen_.end(), 0);
-    stamp_ = 1;
-  }
-  forCells(box, [&](size_t c) {
-    for (VertexId v : cellVertices_[c]) {
-      if (vertexSeen_[v] == stamp_) continue;
-      vertexSeen_[v] = stamp_;
-      const Vector3 x = vec(g_.position(v));
-      if (segmentDistance(p, q, x, x) < range) nearVertex_[v].push_back(id);
-    }
-    for (int e : cellEdges_[c]) {
-      if (edgeSeen_[e] == stamp_) continue;
-      edgeSeen_[e] = stamp_;
-      const Vector3 a = vec(g_.position(edgeEnds_[e].first)), b = vec(g_.position(edgeEnds_[e].second));
-      if (segmentDistance(p, q, a, b) < range) nearEdge_[e].push_back(id);
-    }
-  });
+void ReservationTable::file(int id, const ReservedSegment&) {
+  forElements(id, [&](VertexId v) { nearVertex_[v].push_back(id); },
+              [&](int e) { nearEdge_[e].push_back(id); });
+}
+
+std::vector<int> ReservationTable::withdraw(int agent) {
+  std::vector<int> ids = std::move(agentSegments_[agent]);
+  agentSegments_[agent].clear();
+  for (int id : ids) live_[id] = 0;
+  numLive_ -= static_cast<int>(ids.size());
+  return ids;
+}
+
+void ReservationTable::reinstate(int agent, const std::vector<int>& ids) {
+  for (int id : ids) live_[id] = 1;
+  numLive_ += static_cast<int>(ids.size());
+  agentSegments_[agent] = ids;
 }
 
 void ReservationTable::clear() {
   segments_.clear();
+  live_.clear();
+  for (auto& l : agentSegments_) l.clear();
+  numLive_ = 0;
   for (auto& l : nearVertex_) l.clear();
   for (auto& l : nearEdge_) l.clear();
 }

@@ -16,6 +16,13 @@
 //
 // Lists grow in segment order (ids ascending), so a cache that has seen the first k entries
 // of a list only needs the rest when more agents have been planned.
+//
+// Large neighbourhood search (sipp-lns) takes agents out and puts them back: withdraw marks an
+// agent's segments dead (they stay filed; readers skip them) and reinstate makes them live
+// again; forElements names the vertices and edges a segment is filed under, so that a cache
+// can forget what it computed there.
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <mapf/continuous/disc_motion.hpp>
@@ -39,6 +46,20 @@ class ReservationTable {
   void reserve(int agent, const TimedPath& path);
   /// Forgets every reservation.
   void clear();
+  /// Marks agent's segments (those reserved since its last withdraw or reinstate) dead and
+  /// returns their ids.
+  std::vector<int> withdraw(int agent);
+  /// Makes the segments `ids` (withdrawn from `agent`, whose current ones must be withdrawn)
+  /// live again: they are the agent's again.
+  void reinstate(int agent, const std::vector<int>& ids);
+  /// Whether segment `id` is live (not withdrawn).
+  bool live(int id) const { return live_[id] != 0; }
+  /// Segments reserved and live.
+  int numLive() const { return numLive_; }
+  /// Calls vertexFn(v) for every vertex and edgeFn(edge) for every undirected edge segment
+  /// `id` is filed under.
+  template <class V, class E>
+  void forElements(int id, V&& vertexFn, E&& edgeFn);
 
   int numSegments() const { return static_cast<int>(segments_.size()); }
   const ReservedSegment& segment(int id) const { return segments_[id]; }
@@ -56,6 +77,15 @@ class ReservationTable {
   void file(int id, const ReservedSegment& s);
   template <class F>
   void forCells(const Box& b, F&& f) const;
+  Vector3 position(VertexId v) const {
+    const Point& p = g_.position(v);
+    return {p.x, p.y, p.z};
+  }
+  // Distance between segments p0-p1 and q0-q1 (either may be a point).
+  static double segmentDistance(Vector3 p0, Vector3 p1, Vector3 q0, Vector3 q1);
+  // Slack on the filing distance: rounding, and point agents, whose reach is 0 (they
+  // interact where they share a point, within kPointShareTolerance).
+  static constexpr double kFilingSlack = 1e-6;
 
   const Graph& g_;
   std::vector<double> reach_;
@@ -70,9 +100,51 @@ class ReservationTable {
   // Reservations.
   std::vector<ReservedSegment> segments_;
   std::vector<std::vector<int>> nearVertex_, nearEdge_;
+  std::vector<char> live_;                      // per segment
+  std::vector<std::vector<int>> agentSegments_;  // per agent: its current segments
+  int numLive_ = 0;
   // Per filing: stamps that keep an element from being tested twice.
   std::vector<unsigned> vertexSeen_, edgeSeen_;
   unsigned stamp_ = 0;
 };
+
+template <class F>
+void ReservationTable::forCells(const Box& b, F&& f) const {
+  auto index = [&](double v, double origin, int count) {
+    return std::clamp(static_cast<int>(std::floor((v - origin) / cell_)), 0, count - 1);
+  };
+  const int cx0 = index(b.xlo, x0_, nx_), cx1 = index(b.xhi, x0_, nx_);
+  const int cy0 = index(b.ylo, y0_, ny_), cy1 = index(b.yhi, y0_, ny_);
+  for (int y = cy0; y <= cy1; ++y)
+    for (int x = cx0; x <= cx1; ++x) f(static_cast<size_t>(y) * nx_ + x);
+}
+
+template <class V, class E>
+void ReservationTable::forElements(int id, V&& vertexFn, E&& edgeFn) {
+  const ReservedSegment& s = segments_[id];
+  const double range = reach_[s.agent] + maxReach_ + kFilingSlack;
+  const Vector3 p = s.motion.from, q = s.motion.to;
+  const Box box{std::min(p.x, q.x) - range, std::min(p.y, q.y) - range,
+                std::max(p.x, q.x) + range, std::max(p.y, q.y) + range};
+  if (++stamp_ == 0) {
+    std::fill(vertexSeen_.begin(), vertexSeen_.end(), 0);
+    std::fill(edgeSeen_.begin(), edgeSeen_.end(), 0);
+    stamp_ = 1;
+  }
+  forCells(box, [&](size_t c) {
+    for (VertexId v : cellVertices_[c]) {
+      if (vertexSeen_[v] == stamp_) continue;
+      vertexSeen_[v] = stamp_;
+      const Vector3 x = position(v);
+      if (segmentDistance(p, q, x, x) < range) vertexFn(v);
+    }
+    for (int e : cellEdges_[c]) {
+      if (edgeSeen_[e] == stamp_) continue;
+      edgeSeen_[e] = stamp_;
+      if (segmentDistance(p, q, position(edgeEnds_[e].first), position(edgeEnds_[e].second)) < range)
+        edgeFn(e);
+    }
+  });
+}
 
 }  // namespace mapf

@@ -38,6 +38,31 @@ ReservedIntervals::ReservedIntervals(const ReservationTable& table, const Graph&
     for (int e = graph.begin(v); e < graph.end(v); ++e) tableEdge_[e] = table.edgeOf(v, graph.to(e));
 }
 
+void ReservedIntervals::invalidate(ReservationTable& table, const std::vector<int>& ids) {
+  if (graphEdges_.empty()) {
+    int edges = 0;
+    for (int t : tableEdge_) edges = std::max(edges, t + 1);
+    graphEdges_.assign(edges, {-1, -1});
+    for (int e = 0; e < static_cast<int>(tableEdge_.size()); ++e)
+      if (tableEdge_[e] >= 0) {
+        auto& [first, second] = graphEdges_[tableEdge_[e]];
+        (first < 0 ? first : second) = e;
+      }
+  }
+  auto forget = [this](auto& entry) {
+    intervals_ -= entry.unsafe.size();
+    entry = {};
+  };
+  for (int id : ids)
+    table.forElements(
+        id, [&](VertexId v) { forget(vertices_[v]); },
+        [&](int t) {
+          if (t >= static_cast<int>(graphEdges_.size())) return;
+          if (graphEdges_[t].first >= 0) forget(edges_[graphEdges_[t].first]);
+          if (graphEdges_[t].second >= 0) forget(edges_[graphEdges_[t].second]);
+        });
+}
+
 void ReservedIntervals::update(VertexId v, VertexEntry& entry) {
   if (entry.version == table_.numSegments()) return;
   entry.version = table_.numSegments();
@@ -47,6 +72,7 @@ void ReservedIntervals::update(VertexId v, VertexEntry& entry) {
   const Vector3 at = vec(g_.position(v));
   const size_t before = entry.unsafe.size();
   for (int k = entry.seen; k < size; ++k) {
+    if (!table_.live(near[k])) continue;
     const ReservedSegment& s = table_.segment(near[k]);
     if (ignored_ && (*ignored_)[s.agent]) continue;
     const TimeInterval iv = geometry_.presenceOverlap(s.agent, s.motion, agent_, at);
@@ -86,6 +112,7 @@ void ReservedIntervals::update(VertexId from, int e, EdgeEntry& entry) {
                                            0, duration, 0);
   const size_t before = entry.unsafe.size();
   for (int k = entry.seen; k < size; ++k) {
+    if (!table_.live(near[k])) continue;
     const ReservedSegment& s = table_.segment(near[k]);
     if (ignored_ && (*ignored_)[s.agent]) continue;
     const TimeInterval iv = geometry_.unsafeStarts(agent_, move, s.agent, s.motion);

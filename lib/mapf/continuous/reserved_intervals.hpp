@@ -12,6 +12,7 @@
 // nothing could be done). Both are computed when the search first asks and kept: a later
 // agent of the same footprint and speed reuses them, adding only the segments reserved since
 // (the table's lists grow at their ends).
+#include <utility>
 #include <vector>
 
 #include <mapf/continuous/agent_graph.hpp>
@@ -36,6 +37,11 @@ class ReservedIntervals final : public SippConstraints {
 
   const SafeInterval* safeIntervals(VertexId v, int& count) override;
   double earliestDeparture(VertexId from, int e, double t) override;
+
+  /// Forgets what the caches hold about the vertices and edges where the segments `ids` are
+  /// filed (the segments were withdrawn from the table or reinstated: dead segments are left
+  /// out).
+  void invalidate(ReservationTable& table, const std::vector<int>& ids);
 
   /// Bytes held by the caches, about (for a memory budget across footprints and speeds).
   size_t bytes() const;
@@ -65,6 +71,7 @@ class ReservedIntervals final : public SippConstraints {
   std::vector<VertexEntry> vertices_;
   std::vector<EdgeEntry> edges_;
   std::vector<int> tableEdge_;  // per edge of graph_: the table's undirected edge
+  std::vector<std::pair<int, int>> graphEdges_;  // per undirected edge of the table: graph_'s (-1: none)
   size_t intervals_ = 0;  // unsafe intervals held
 };
 

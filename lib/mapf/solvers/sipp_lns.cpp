@@ -66,6 +66,11 @@ class SippLnsSearch {
   // only a timeout fails.
   bool replan(const std::vector<int>& n, std::map<int, TimedPath>& fresh, bool fallback);
 
+  // The improvement's replanning: the agents of n withdrawn from the table and replanned in
+  // a random order; kept in the table (true, paths in `fresh`) when every one found a path
+  // and the sum of costs drops, otherwise the old reservations are put back.
+  bool replanInPlace(const std::vector<int>& n, std::map<int, TimedPath>& fresh);
+  void reserveAll();
   // Agents whose paths visit vertex v (the neighbourhoods' spatial index).
   void index(int agent, bool add);
   double cost(int a) const { return paths()[a].empty() ? 0 : paths()[a].back().t; }
@@ -369,6 +374,41 @@ bool SippLnsSearch::firstPlan(std::string& why) {
   return repair(why);
 }
 
+// The table with every agent's current path, the interval caches held across iterations.
+void SippLnsSearch::reserveAll() {
+  pp_->clearReservations({});
+  pp_->holdCaches();
+  for (int a = 0; a < n_; ++a) pp_->reserve(a, paths()[a]);
+}
+
+bool SippLnsSearch::replanInPlace(const std::vector<int>& n, std::map<int, TimedPath>& fresh) {
+  std::vector<int> order = n;
+  std::shuffle(order.begin(), order.end(), rng_);
+  std::map<int, std::vector<int>> old;
+  for (int a : order) old[a] = pp_->withdraw(a);
+  bool planned = true;
+  for (int a : order) {
+    if (deadline_.expired()) {
+      planned = false;
+      break;
+    }
+    SippResult r = pp_->planAgent(a);
+    if (r.status != SippResult::Status::Found) {
+      planned = false;
+      break;
+    }
+    pp_->reserve(a, r.path);
+    fresh[a] = std::move(r.path);
+  }
+  double gain = 0;
+  for (auto& [a, p] : fresh) gain += cost(a) - p.back().t;
+  if (planned && gain > 1e-9 * std::max(1.0, soc_)) return true;
+  // Restore the old reservations.
+  for (auto& [a, p] : fresh) pp_->withdraw(a);
+  for (auto& [a, ids] : old) pp_->reinstate(a, ids);
+  return planned;
+}
+
 void SippLnsSearch::improve() {
   std::vector<double> weights(kKinds, 1.0);
   const std::map<std::string, Kind> kinds{
@@ -377,9 +417,12 @@ void SippLnsSearch::improve() {
   // No plan costs less than the sum of the single-agent shortest times: reached, it is optimal.
   double lowerBound = 0;
   for (int a = 0; a < n_; ++a) lowerBound += pp_->alone(a);
+  reserveAll();
   while (!deadline_.expired() && (opt_.iterations == 0 || iterations_ < opt_.iterations) &&
          soc_ > lowerBound + 1e-9 * std::max(1.0, lowerBound)) {
     ++iterations_;
+    // Withdrawn segments stay filed: start afresh when they outnumber the live ones.
+    if (pp_->table().numSegments() > 2 * pp_->table().numLive() + 4096) reserveAll();
     Kind kind;
     if (opt_.kind == "adaptive") {
       std::discrete_distribution<int> pick(weights.begin(), weights.end());
@@ -388,18 +431,16 @@ void SippLnsSearch::improve() {
       kind = kinds.at(opt_.kind);
     }
     const std::vector<int> n = neighbourhood(kind);
-    double before = 0;
-    for (int a : n) before += cost(a);
     std::map<int, TimedPath> fresh;
-    const bool planned = replan(n, fresh, false);
-    double after = 0;
-    for (auto& [a, p] : fresh) after += p.back().t;
-    const double gain = planned ? before - after : 0;
+    const bool planned = replanInPlace(n, fresh);
+    double gain = 0;
+    for (auto& [a, p] : fresh) gain += cost(a) - p.back().t;
+    if (!planned) gain = 0;
     double& w = weights[static_cast<int>(kind)];
     w = kReaction * std::max(0.0, gain) + (1 - kReaction) * w;
     const double top = *std::max_element(weights.begin(), weights.end());
     for (double& x : weights) x = std::max(x, kWeightFloor * top);
-    if (!planned || !(gain > 1e-9 * std::max(1.0, soc_))) continue;  // restore (keep the old)
+    if (!planned || !(gain > 1e-9 * std::max(1.0, soc_))) continue;  // (restored)
     for (auto& [a, p] : fresh) {
       index(a, false);
       paths[a] = std::move(p);

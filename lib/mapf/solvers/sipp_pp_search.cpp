@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
@@ -228,6 +229,23 @@ void SippPpSearch::clearReservations(const std::vector<int>& next) {
     c.remaining = 0;
   }
   for (int a : next) ++classes_[classOf_[a]].remaining;
+}
+
+std::vector<int> SippPpSearch::withdraw(int agent) {
+  std::vector<int> ids = table_->withdraw(agent);
+  for (SpeedClass& c : classes_)
+    if (c.intervals) c.intervals->invalidate(*table_, ids);
+  return ids;
+}
+
+void SippPpSearch::reinstate(int agent, const std::vector<int>& segments) {
+  table_->reinstate(agent, segments);
+  for (SpeedClass& c : classes_)
+    if (c.intervals) c.intervals->invalidate(*table_, segments);
+}
+
+void SippPpSearch::holdCaches() {
+  for (SpeedClass& c : classes_) c.remaining = std::numeric_limits<int>::max();
 }
 
 SippResult SippPpSearch::planAgent(int agent) {

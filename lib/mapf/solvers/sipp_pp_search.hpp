@@ -62,6 +62,14 @@ class SippPpSearch {
   void clearReservations(const std::vector<int>& next);
   /// Reserves `path` for `agent` (later agents plan around it).
   void reserve(int agent, const TimedPath& path) { table_->reserve(agent, path); }
+  /// Takes the agent's reservations out (the interval caches forget what they touched) and
+  /// returns them, for reinstate.
+  std::vector<int> withdraw(int agent);
+  /// Puts back what withdraw took out (the agent's current reservations must be out).
+  void reinstate(int agent, const std::vector<int>& segments);
+  /// Keeps the interval caches whatever is planned (withdraw and reinstate keep them exact)
+  /// until the next clearReservations.
+  void holdCaches();
   /// Plans `agent` by SIPP against the current reservations (not reserving it).
   SippResult planAgent(int agent);
   /// The same, leaving out the reservations of the agents b with ignored[b] != 0.
