@@ -227,6 +227,10 @@ int runSolve(int argc, char** argv, int first) {
   if (!solver) throw UsageError("unknown solver '" + solverName + "' (see mapf solve --help)");
   applyCcbsConfig(*solver, args);
   applyParams(*solver, args);
+  if (args.has("--progress"))
+    solver->setProgressCallback([](const SolveProgress& p) {
+      std::fprintf(stderr, "progress %.3f %.17g\n", p.elapsedSeconds, p.soc);
+    });
   // Bad outputs are refused before the solver runs.
   if (args.has("--plan")) {
     lacamFormat(args, *args.get("--plan"));
@@ -236,10 +240,6 @@ int runSolve(int argc, char** argv, int first) {
 
   std::optional<roadmaps::Scene> scene;  // read once: it may come through a pipe
   const Problem problem = loadProblem(args, SceneWithoutRoadmap::BuildOne, &scene);
-  if (args.has("--progress"))
-    solver->setProgressCallback([](const SolveProgress& p) {
-      std::fprintf(stderr, "progress %.3f %.17g\n", p.elapsedSeconds, p.soc);
-    });
   const Deadline deadline = Deadline::in(timeLimit).withMemoryLimit(memoryLimit);
   SolveResult result = runSolver(*solver, problem, deadline);
   keepUntilExit(solver);  // its search is freed by the operating system, after the output

@@ -31,8 +31,9 @@
 // Every accepted plan is collision-free (each replanned agent avoids all the others'
 // reservations, its rest at the target included), so the best plan is always the current
 // one. Randomness from parameter seed: with a bound on iterations and time to spare, a
-// seed gives one plan. Status: solved when a plan was found (not proven optimal), timeout
-// when none, infeasible only when proven (as sipp-pp). Rules as sipp-pp.
+// seed gives one plan (when the first order fails, with a bound on initial-orders too).
+// Status: solved when a plan was found (not proven optimal), timeout when none, infeasible
+// only when proven (as sipp-pp). Rules as sipp-pp.
 #include <mapf/solvers/solver.hpp>
 
 namespace mapf {
