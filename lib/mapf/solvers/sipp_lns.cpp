@@ -542,6 +542,7 @@ class SippLnsSolver : public Solver {
     o.seed = static_cast<unsigned long long>(doubleParam("seed"));
     o.initial.seed = o.seed;
     o.initial.restarts = true;
+    o.initial.agentDistances = true;
     o.initial.maxOrders = static_cast<long long>(doubleParam("initial-orders"));
     o.kind = param("neighborhood-kind");
     o.neighborhood = static_cast<int>(doubleParam("neighborhood"));

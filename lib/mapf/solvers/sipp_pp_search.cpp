@@ -21,6 +21,8 @@ constexpr size_t kCacheBudgetBytes = size_t{512} << 20;
 // Up to this many agents (7! = 5040 orders) restarts try each order once and then stop (status
 // error) rather than repeat orders until the time limit.
 constexpr int kEnumerableAgents = 7;
+// With SippPpOptions::agentDistances, the agents' own distance tables take at most this much.
+constexpr size_t kAgentDistanceBytes = size_t{128} << 20;
 
 }  // namespace
 
@@ -112,8 +114,7 @@ bool SippPpSearch::buildGraphs(std::string& infeasible) {
       distances_.push_back(std::make_unique<GoalDistances>(problem_.g(), *graphs_.back()));
     }
     if (deadline_.expired()) return false;
-    GoalDistances& dist = *distances_[graphOf_[a]];
-    dist.reset(ag.goal, ag.start);
+    GoalDistances& dist = distancesOf(a);
     alone_.push_back(dist(ag.start) / ag.speed);
     if (!(alone_[a] < kInf)) {
       infeasible = "agent " + std::to_string(a) + " cannot reach its target with " +
@@ -231,6 +232,24 @@ void SippPpSearch::clearReservations(const std::vector<int>& next) {
   for (int a : next) ++classes_[classOf_[a]].remaining;
 }
 
+GoalDistances& SippPpSearch::distancesOf(int agent) {
+  const Agent& ag = problem_.agents[agent];
+  if (opt_.agentDistances) {
+    if (agentDistances_.empty()) agentDistances_.resize(n_);
+    const size_t perAgent = static_cast<size_t>(problem_.g().numVertices()) * 16;
+    if (!agentDistances_[agent] && (distanceBytes_ + perAgent) <= kAgentDistanceBytes) {
+      agentDistances_[agent] =
+          std::make_unique<GoalDistances>(problem_.g(), *graphs_[graphOf_[agent]]);
+      agentDistances_[agent]->reset(ag.goal, ag.start);
+      distanceBytes_ += perAgent;
+    }
+    if (agentDistances_[agent]) return *agentDistances_[agent];
+  }
+  GoalDistances& dist = *distances_[graphOf_[agent]];
+  dist.reset(ag.goal, ag.start);
+  return dist;
+}
+
 std::vector<int> SippPpSearch::withdraw(int agent) {
   std::vector<int> ids = table_->withdraw(agent);
   for (SpeedClass& c : classes_)
@@ -251,8 +270,7 @@ void SippPpSearch::holdCaches() {
 SippResult SippPpSearch::planAgent(int agent) {
   const Agent& ag = problem_.agents[agent];
   ReservedIntervals& intervals = intervalsFor(agent);
-  GoalDistances& dist = *distances_[graphOf_[agent]];
-  dist.reset(ag.goal, ag.start);
+  GoalDistances& dist = distancesOf(agent);
   SippResult r =
       sipps_[graphOf_[agent]]->plan(ag.start, ag.goal, ag.speed, dist, intervals, deadline_);
   ++stats_.lowLevelSearches;
@@ -270,8 +288,7 @@ SippResult SippPpSearch::planAgentIgnoring(int agent, const std::vector<char>& i
   ReservedIntervals some(*table_, problem_.g(), *graphs_[c.graph], *geometry_, c.speed);
   some.setAgent(agent);
   some.ignore(&ignored);
-  GoalDistances& dist = *distances_[graphOf_[agent]];
-  dist.reset(ag.goal, ag.start);
+  GoalDistances& dist = distancesOf(agent);
   SippResult r = sipps_[graphOf_[agent]]->plan(ag.start, ag.goal, ag.speed, dist, some, deadline_);
   ++stats_.lowLevelSearches;
   stats_.lowLevelExpanded += r.expanded;
@@ -286,8 +303,7 @@ const TimedPath& SippPpSearch::alonePath(int agent) {
     const SpeedClass& c = classes_[classOf_[agent]];
     ReservedIntervals free(*emptyTable_, problem_.g(), *graphs_[c.graph], *geometry_, c.speed);
     free.setAgent(agent);
-    GoalDistances& dist = *distances_[graphOf_[agent]];
-    dist.reset(ag.goal, ag.start);
+    GoalDistances& dist = distancesOf(agent);
     SippResult r = sipps_[graphOf_[agent]]->plan(ag.start, ag.goal, ag.speed, dist, free, deadline_);
     ++stats_.lowLevelSearches;
     stats_.lowLevelExpanded += r.expanded;

@@ -29,6 +29,10 @@ struct SippPpOptions {
   long long maxOrders = 0;
   /// ... and no new order is started once this many seconds of the deadline have passed.
   double orderSeconds = kInf;
+  /// sipp-lns, which plans the same agents again and again: each agent keeps its own
+  /// distances to its goal (within a memory budget), instead of one table per footprint
+  /// recomputed for every agent.
+  bool agentDistances = false;
 };
 
 /// Why `solver` (sipp-pp, sipp-lns) cannot plan the problem's rules or agents ("" when it can).
@@ -111,6 +115,8 @@ class SippPpSearch {
   std::vector<int> restartOrder(int failed, std::mt19937_64& rng);
   Attempt plan(const std::vector<int>& order);
   ReservedIntervals& intervalsFor(int agent);
+  // The agent's distances to its goal, ready for its search.
+  GoalDistances& distancesOf(int agent);
 
   const Problem& problem_;
   SippPpOptions opt_;
@@ -120,6 +126,8 @@ class SippPpSearch {
   std::vector<std::unique_ptr<AgentGraph>> graphs_;  // one per distinct footprint
   std::vector<std::unique_ptr<Sipp>> sipps_;
   std::vector<std::unique_ptr<GoalDistances>> distances_;  // one per footprint, reset per agent
+  std::vector<std::unique_ptr<GoalDistances>> agentDistances_;  // (options.agentDistances)
+  size_t distanceBytes_ = 0;
   std::vector<int> graphOf_;
   std::vector<double> alone_;  // each agent's single-agent shortest time
   std::vector<SpeedClass> classes_;
