@@ -33,6 +33,7 @@
 //
 // Rules as ccbs: stay-at-target, every overlap forbidden (the default conflict set), sum of
 // costs or makespan (neither is minimised: the plan is only the one the order gives).
+// The search itself is in sipp_pp_search.hpp, in pieces that sipp-lns reuses.
 #include <mapf/solvers/solver.hpp>
 
 namespace mapf {
