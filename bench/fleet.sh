@@ -1,25 +1,66 @@
 #!/bin/sh
-# Fleets in continuous space: sipp-pp (prioritized planning with continuous SIPP) on den520d
-# with 8 neighbours and discs of radius sqrt(2)/4, at 100, 200, 500 and 1,000 agents (the
-# first N agents of each MovingAI random scenario).
+# Fleets in continuous space: mapf's sipp-pp (prioritized planning with continuous SIPP), or
+# any mapf solver, on den520d with 8 neighbours and discs of radius sqrt(2)/4 (the first N
+# agents of each MovingAI random scenario), on a Continuous-CBS roadmap instance, or on a
+# scene with its own agents; optionally side by side with two public solvers that the user
+# builds from their own sources (they are not part of mapf):
+#   AA-SIPP(m)      https://github.com/PathPlanning/AA-SIPP-m      (prioritized AA-SIPP, grids)
+#   Continuous-CBS  https://github.com/PathPlanning/Continuous-CBS (CCBS, grids and roadmaps)
+# Each builds with `cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build`
+# (Continuous-CBS needs the Boost headers: Debian libboost-dev); point AASIPP_BIN and CCBS_BIN
+# at the binaries (build/AA-SIPP-m, build/CCBS). Unset, only mapf runs.
 #
 # Usage: bench/fleet.sh [--agents A,B,...] [--scens 1,2,...] [--time SEC] [--neighborhood K]
-#                       [--map NAME] [--param KEY=VALUE]...
+#                       [--map NAME | --ccbs-instance DIR | --scene FILE --roadmap G]
+#                       [--solver NAME] [--param KEY=VALUE]... [--focal W] [--repeat R]
+#                       [--keep-going] [--check]
 #   --agents LIST   agent counts (default 100,200,500,1000)
-#   --scens LIST    scenario numbers of MAP-random-N.scen (default 1)
-#   --time SEC      time limit per run (default 60)
-#   --neighborhood K  grid moves (default 8)
+#   --scens LIST    scenario numbers of MAP-random-N.scen, or task numbers N of
+#                   DIR/N_task.xml (default 1)
+#   --time SEC      time limit per run (default 60), for mapf and for each peer
+#   --neighborhood K  grid moves (default 8; the peers' connectedness log2(K))
 #   --map NAME      a MovingAI map of MAPF_DATA/movingai/maps (default den520d)
-#   --param K=V     a sipp-pp parameter (repeatable), e.g. --param order=longest-first
+#   --ccbs-instance DIR  a Continuous-CBS roadmap instance folder instead (map.xml, N_task.xml,
+#                   e.g. MAPF_DATA/ccbs/Instances/roadmaps/sparse); AA-SIPP(m) does not run
+#                   (it plans on grids only)
+#   --scene FILE --roadmap G  a mapf scene with its own agents (shapes) and a roadmap built by
+#                   `mapf roadmap build`: mapf only, the first N agents of the scene
+#   --solver NAME   the mapf solver (default sipp-pp)
+#   --param K=V     a mapf solver parameter (repeatable), e.g. --param order=longest-first,
+#                   or --param w=1.1 for a bounded-suboptimal ccbs
+#   --focal W       Continuous-CBS's focal_weight (default 1: optimal CCBS)
+#   --repeat R      run each task R times, mapf and the peers in turn (A B A B ..., the order
+#                   reversed every other round); rows per run and the medians (default 1)
+#   --check         write the peers' plans (AA-SIPP(m)'s log level 1, timed with it) and check
+#                   each solved one with `mapf validate` (the note after the row)
+#   --keep-going    run larger agent counts after a solver failed a smaller one (by default
+#                   a solver that fails N agents of a scenario is not run on more)
 # Environment:
-#   MAPF_BIN   mapf binary (default build/mapf, built in Release if missing)
-#   MAPF_DATA  the data folder (see bench/data-dir.sh): movingai/maps and movingai/scen-random
-# Prints one row per run: status, the solver's own wall-clock seconds (runtime_s), wall-clock
-# and CPU seconds of the whole `mapf solve` process (reading the map, the solver, and the
-# validator that checks the plan), its peak memory, the sum of costs, the
-# lower bound (the sum of the agents' single-agent shortest times: the scenario's optimal
-# lengths, octile distances without corner cutting, which is what a disc of radius sqrt(2)/4
-# may do with 8 neighbours, at speed 1) and their ratio.
+#   MAPF_BIN    mapf binary (default build/mapf, built in Release if missing)
+#   MAPF_DATA   the data folder (see bench/data-dir.sh): movingai/maps, movingai/scen-random,
+#               ccbs/Instances
+#   AASIPP_BIN  the AA-SIPP(m) binary (unset: not run)
+#   CCBS_BIN    the Continuous-CBS binary (unset: not run)
+# Every run is timed by /usr/bin/time -v: CPU seconds (user + system) and peak memory (maximum
+# resident set size) of the whole process (for mapf: reading the input, the solver and the
+# validator that checks the plan; for the peers: reading their XML and planning, no log
+# file). A peer past the time limit (AA-SIPP(m) checks its limit only between priority
+# orders) is killed 5 s after it (status timeout). Rows: status, CPU and wall seconds, peak
+# memory, sum of costs, the lower bound (grids: the sum of the agents' single-agent shortest
+# times, the scenario's optimal lengths, octile distances without corner cutting, which is
+# what a disc of radius sqrt(2)/4 may do with 8 neighbours, at speed 1) and their ratio; with
+# peers, the ratios mapf / peer of CPU time and of sum of costs, pair by pair.
+#
+# The same problem for all three: each agent a disc of radius sqrt(2)/4 (mapf --radius, the
+# peers' size / agent_size, both a radius), speed 1, moves between cell centres (2^k
+# neighbours) or along roadmap edges, waits of any duration, agents stay at their targets,
+# two discs collide when closer than the sum of their radii (touching is allowed in all
+# three). Corner cutting: none in all three (mapf forbids a move whose segment meets a blocked
+# cell; the peers check the cells the disc sweeps, which for this radius are the same cells).
+# Model differences that remain: AA-SIPP(m) is given shortest-first priorities (mapf's
+# default order) and random re-ordering on failure (mapf's restarts are random orders with the
+# failed agents first); AA-SIPP(m) plans on grids only and checks its time limit only between
+# orders; the peers do not validate their plans.
 set -e
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
@@ -29,81 +70,378 @@ if [ ! -x "$MAPF_BIN" ]; then
   [ -f build/CMakeCache.txt ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build build --target mapf -j2 >/dev/null
 fi
-exec python3 - "$MAPF_BIN" "$MAPF_DATA" "$@" <<'EOF'
-import json, os, subprocess, sys, tempfile, time
+for peer in "${AASIPP_BIN:-}" "${CCBS_BIN:-}"; do
+  if [ -n "$peer" ] && [ ! -x "$peer" ]; then
+    echo "bench/fleet.sh: $peer: not an executable (AASIPP_BIN / CCBS_BIN)" >&2
+    exit 2
+  fi
+done
+[ -x /usr/bin/time ] || { echo "bench/fleet.sh: needs /usr/bin/time (Debian package time)" >&2; exit 2; }
+exec python3 - "$MAPF_BIN" "$MAPF_DATA" "${AASIPP_BIN:-}" "${CCBS_BIN:-}" "$@" <<'EOF'
+import json, math, os, re, shutil, statistics, subprocess, sys, tempfile, time
 
-mapf_bin, data = sys.argv[1], sys.argv[2]
-args = sys.argv[3:]
-agents, scens, limit, k, mapname, params = [100, 200, 500, 1000], [1], 60.0, 8, "den520d", []
+mapf_bin, data, aasipp_bin, ccbs_bin = sys.argv[1:5]
+args = sys.argv[5:]
+agents, scens, limit, k, mapname = [100, 200, 500, 1000], [1], 60.0, 8, "den520d"
+solver, params, focal, repeat, keep_going, check = "sipp-pp", [], "1", 1, False, False
+instance = scene = roadmap = None
 i = 0
 while i < len(args):
     a = args[i]
+    if a in ("--agents", "--scens", "--time", "--neighborhood", "--map", "--param", "--solver",
+             "--focal", "--repeat", "--ccbs-instance", "--scene", "--roadmap") and i + 1 >= len(args):
+        sys.exit(f"bench/fleet.sh: {a} needs a value")
     if a == "--agents": agents = [int(x) for x in args[i + 1].split(",")]; i += 2
     elif a == "--scens": scens = [int(x) for x in args[i + 1].split(",")]; i += 2
     elif a == "--time": limit = float(args[i + 1]); i += 2
     elif a == "--neighborhood": k = int(args[i + 1]); i += 2
     elif a == "--map": mapname = args[i + 1]; i += 2
     elif a == "--param": params.append(args[i + 1]); i += 2
+    elif a == "--solver": solver = args[i + 1]; i += 2
+    elif a == "--focal": focal = args[i + 1]; i += 2
+    elif a == "--repeat": repeat = int(args[i + 1]); i += 2
+    elif a == "--ccbs-instance": instance = args[i + 1]; i += 2
+    elif a == "--scene": scene = args[i + 1]; i += 2
+    elif a == "--roadmap": roadmap = args[i + 1]; i += 2
+    elif a == "--keep-going": keep_going = True; i += 1
+    elif a == "--check": check = True; i += 1
     else: sys.exit("bench/fleet.sh: unknown argument " + a)
+if (scene is None) != (roadmap is None):
+    sys.exit("bench/fleet.sh: --scene and --roadmap go together")
+if k not in (4, 8, 16, 32):
+    sys.exit("bench/fleet.sh: --neighborhood must be 4, 8, 16 or 32")
+if float(focal) < 1:
+    sys.exit("bench/fleet.sh: --focal must be at least 1")
 
 RADIUS = "0.35355339059327373"  # sqrt(2)/4
-mp = os.path.join(data, "movingai", "maps", mapname + ".map")
+CONNECTEDNESS = {4: 2, 8: 3, 16: 4, 32: 5}[k]  # the peers' name for 2^k neighbours
+work = tempfile.mkdtemp(prefix="mapf-fleet-")
+mode = "scene" if scene else ("roadmap" if instance else "grid")
 
-def optimal_lengths(scen):
+def timed(cmd, cwd=None):
+    """Runs cmd under /usr/bin/time -v: (stdout, stderr, cpu s, wall s, peak MB, exit code)."""
+    tfile = os.path.join(work, "time.txt")
+    full = ["/usr/bin/time", "-v", "-o", tfile, "timeout", "-s", "KILL", str(limit + 5)] + cmd
+    t0 = time.time()
+    proc = subprocess.run(full, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=cwd)
+    wall = time.time() - t0
+    text = open(tfile).read()
+    def field(name):
+        m = re.search(re.escape(name) + r":\s*([0-9.]+)", text)
+        return float(m.group(1)) if m else 0.0
+    cpu = field("User time (seconds)") + field("System time (seconds)")
+    mem = field("Maximum resident set size (kbytes)") / 1024
+    m = re.search(r"Exit status:\s*(-?\d+)", text)
+    code = int(m.group(1)) if m else proc.returncode
+    return proc.stdout, proc.stderr, cpu, wall, mem, code
+
+# ---- the tasks: (sources, targets) as grid cells (row, column) or roadmap vertex ids ----
+
+def read_movingai_map(path):
+    with open(path) as f:
+        lines = f.read().split("\n")
+    h = int(lines[1].split()[1]); w = int(lines[2].split()[1])
+    rows = lines[4:4 + h]
+    return h, w, [["0" if c in ".GS" else "1" for c in r[:w]] for r in rows]
+
+def read_scen(path):
     rows = []
-    with open(scen) as f:
+    with open(path) as f:
         for line in f:
-            parts = line.split()
-            if len(parts) >= 9 and parts[0] != "version":
-                rows.append(float(parts[8]))
+            p = line.split()
+            if len(p) >= 9 and p[0] != "version":
+                # x = column, y = row
+                rows.append(((int(p[5]), int(p[4])), (int(p[7]), int(p[6])), float(p[8])))
     return rows
 
-def run(scen, n):
-    cmd = [mapf_bin, "solve", "-m", mp, "-a", scen, "-k", str(n), "--neighborhood", str(k),
-           "--radius", RADIUS, "--solver", "sipp-pp", "--time-limit", str(limit), "--stats-json"]
+def read_ccbs_tasks(path):
+    rows = []
+    with open(path) as f:
+        for m in re.finditer(r"<agent\b[^>]*>", f.read()):
+            attrs = dict(re.findall(r'(\w+)="([^"]*)"', m.group(0)))
+            rows.append((int(attrs["start_id"]), int(attrs["goal_id"]), None))
+    return rows
+
+def write(path, text):
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+# ---- each solver: a command for a task, and how its output reads ----
+
+def mapf_command(scen_path, n, task_xml):
+    if mode == "grid":
+        cmd = [mapf_bin, "solve", "-m", mp, "-a", scen_path, "-k", str(n),
+               "--neighborhood", str(k), "--radius", RADIUS]
+    elif mode == "roadmap":
+        cmd = [mapf_bin, "solve", "--ccbs-map", os.path.join(instance, "map.xml"),
+               "--ccbs-task", task_xml, "--radius", RADIUS]
+    else:
+        cmd = [mapf_bin, "solve", "--scene", scene_n, "--roadmap", roadmap]
+    cmd += ["--solver", solver, "--time-limit", str(limit), "--stats-json"]
     for p in params:
         cmd += ["--param", p]
-    # The child's own CPU time and peak memory (os.wait4), stderr through a file.
-    with tempfile.TemporaryFile(mode="w+") as errf:
-        t0 = time.time()
-        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=errf, text=True)
-        out = proc.stdout.read()
-        _, _, usage = os.wait4(proc.pid, 0)
-        wall = time.time() - t0
-        proc.returncode = 0  # reaped by wait4
-        errf.seek(0)
-        err = errf.read()
-    return out, err, wall, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024
+    return cmd
 
-print(f"sipp-pp on {mapname}, {k} neighbours, radius sqrt(2)/4, {limit:g} s limit"
-      + (", " + " ".join(params) if params else ""))
-header = f"{'scen':>4} {'agents':>6} {'status':>8} {'solve_s':>8} {'wall_s':>8} {'cpu_s':>8} {'mem_mb':>7} " \
-         f"{'soc':>11} {'lower_bd':>11} {'soc/lb':>7}"
+def mapf_result(out, err, code):
+    try:
+        js = json.loads(out.strip().splitlines()[-1])
+    except Exception:
+        return "error", None, (err.strip() or out.strip())[-160:]
+    status = js.get("status", "?")
+    soc = js.get("soc") if status == "solved" else None
+    if soc is not None and not js.get("validated"):
+        status = "invalid"
+    return status, soc, ""
+
+def aasipp_files(n, tasks):
+    # Map: rows of 0 (free) and 1 (blocked); agents: start.x = column, start.y = row.
+    agent_rows = "\n".join(
+        f'    <agent id="{i}" start.x="{s[1]}" start.y="{s[0]}" goal.x="{g[1]}" goal.y="{g[0]}"/>'
+        for i, (s, g, _) in enumerate(tasks[:n]))
+    task = write(os.path.join(work, f"aasipp_task_{n}.xml"),
+        f'<?xml version="1.0" ?>\n<root>\n  <agents number="{n}">\n'
+        f'    <defaultparameters size="{RADIUS}" movespeed="1" rotationspeed="1" '
+        f'start.heading="0" goal.heading="whatever"/>\n{agent_rows}\n  </agents>\n</root>\n')
+    # No any-angle moves, 2^k neighbours, no turns, shortest-first with random re-ordering on
+    # failure (as mapf's sipp-pp), no start safe intervals, no log file.
+    config = write(os.path.join(work, "aasipp_config.xml"),
+        '<?xml version="1.0" ?>\n<root>\n  <algorithm>\n'
+        '    <allowanyangle>false</allowanyangle>\n'
+        f'    <connectedness>{CONNECTEDNESS}</connectedness>\n'
+        '    <prioritization>shortest_first</prioritization>\n'
+        '    <rescheduling>random</rescheduling>\n'
+        f'    <timelimit>{limit:g}</timelimit>\n'
+        '    <startsafeinterval>0</startsafeinterval>\n'
+        '    <planforturns>false</planforturns>\n'
+        '    <waitbeforemove>0</waitbeforemove>\n'
+        '    <inflatecollisionintervals>0</inflatecollisionintervals>\n'
+        '  </algorithm>\n  <options>\n'
+        f'    <loglevel>{1 if check else 0}</loglevel>\n'
+        '    <logpath />\n    <logfilename />\n'
+        '  </options>\n</root>\n')  # logpath and logfilename must be there (empty)
+    return task, config
+
+def aasipp_result(out, err, code):
+    solved = re.search(r"Task solved:\s*(\d)", out)
+    flow = re.search(r"Flowtime:\s*([0-9.eE+-]+)", out)
+    if code in (137, -9) or (code == 124):
+        return "timeout", None, ""
+    if not solved:
+        return "error", None, (out.strip() + err.strip())[-160:]
+    if solved.group(1) != "1":
+        reached = re.search(r"Agents solved:\s*(\d+)", out)
+        return "failed", None, f"agents solved {reached.group(1) if reached else '?'}"
+    return "solved", float(flow.group(1)), ""
+
+def ccbs_config():
+    # Optimal CCBS (focal_weight 1) or focal search on the high level (focal_weight > 1),
+    # with its enhancements on (cardinal conflicts, disjoint splitting, the greedy heuristic).
+    return write(os.path.join(work, "ccbs_config.xml"),
+        '<?xml version="1.0" ?>\n<root>\n  <algorithm>\n'
+        '    <use_cardinal>true</use_cardinal>\n'
+        '    <use_disjoint_splitting>true</use_disjoint_splitting>\n'
+        '    <hlh_type>2</hlh_type>\n'
+        f'    <connectedness>{CONNECTEDNESS}</connectedness>\n'
+        f'    <focal_weight>{focal}</focal_weight>\n'
+        f'    <agent_size>{RADIUS}</agent_size>\n'
+        f'    <timelimit>{limit:g}</timelimit>\n'
+        '    <precision>0.0000001</precision>\n'
+        '  </algorithm>\n</root>\n')
+
+def ccbs_grid_files(n, tasks):
+    agent_rows = "\n".join(
+        f'  <agent start_i="{s[0]}" start_j="{s[1]}" goal_i="{g[0]}" goal_j="{g[1]}"/>'
+        for s, g, _ in tasks[:n])
+    return write(os.path.join(work, f"ccbs_task_{n}.xml"),
+                 f'<?xml version="1.0" ?>\n<root>\n{agent_rows}\n</root>\n')
+
+def ccbs_result(out, err, code):
+    found = re.search(r"Soulution found:\s*(\w+)", out)  # sic: the program's spelling
+    flow = re.search(r"Flowtime:\s*([0-9.eE+-]+)", out)
+    if code in (137, -9):
+        return "timeout", None, ""
+    if not found:
+        return "error", None, (out.strip() + err.strip())[-160:]
+    if found.group(1) != "true":
+        return "timeout", None, ""  # CCBS stops unsolved only at its time limit
+    return "solved", float(flow.group(1)), ""
+
+# ---- --check: mapf's validator on a peer's plan (its log file) ----
+
+def aasipp_plan(log_path, plan_path):
+    # A section's duration is the wait at its start plus the move (length / speed 1);
+    # the moves are written with their exact lengths, the waits as logged (single precision).
+    with open(log_path) as f:
+        text = f.read()
+    agents = []
+    for m in re.finditer(r"<agent\b[^>]*>(.*?)</agent>", text, re.S):
+        path, t = [], 0.0
+        for sec in re.finditer(r"<section\b[^>]*>", m.group(1)):
+            a = dict(re.findall(r'([\w.]+)="([^"]*)"', sec.group(0)))
+            sx, sy, gx, gy = (int(a[key]) for key in ("start.x", "start.y", "goal.x", "goal.y"))
+            length = math.hypot(gx - sx, gy - sy)
+            if not path:
+                path.append({"t": 0, "x": sx, "y": sy})
+            wait = float(a["duration"]) - length
+            if wait > 1e-5:
+                t += wait
+                path.append({"t": t, "x": sx, "y": sy})
+            if length > 0:
+                t += length
+                path.append({"t": t, "x": gx, "y": gy})
+        agents.append({"id": len(agents), "path": path})
+    write(plan_path, json.dumps({"agents": agents}))
+    return plan_path
+
+def check_plan(name, n, scen_path, task_xml):
+    if name == "aa-sipp":
+        plan = aasipp_plan(os.path.join(work, f"aasipp_task_{n}_log.xml"),
+                           os.path.join(work, f"aasipp_plan_{n}.json"))
+    else:
+        plan = (task_xml if mode == "roadmap" else os.path.join(work, f"ccbs_task_{n}.xml"))[:-4] + "_log.xml"
+    if mode == "grid":
+        cmd = [mapf_bin, "validate", "-m", mp, "-a", scen_path, "-k", str(n), "--neighborhood", str(k)]
+    else:
+        cmd = [mapf_bin, "validate", "--ccbs-map", os.path.join(instance, "map.xml"), "--ccbs-task", task_xml]
+    proc = subprocess.run(cmd + ["--radius", RADIUS, "--continuous", "--json", "--plan", plan],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        js = json.loads(proc.stdout)
+    except Exception:
+        return "check failed: " + proc.stderr.strip()[-120:]
+    if js.get("valid"):
+        return f"valid (validator soc {js['soc']:.2f})"
+    problems = js.get("errors", []) + [f"{c['kind']} {c['agents']} t={c['t']}" for c in js.get("collisions", [])]
+    return f"INVALID ({len(problems)}): " + "; ".join(map(str, problems[:2]))
+
+# ---- the table ----
+
+peers = []
+if aasipp_bin and mode == "grid": peers.append("aa-sipp")
+if ccbs_bin and mode != "scene": peers.append("ccbs")
+names = ["mapf"] + peers
+what = {"grid": f"{mapname}, {k} neighbours", "roadmap": f"roadmap {instance}",
+        "scene": f"scene {scene}, roadmap {roadmap}"}[mode]
+print(f"mapf {solver}" + (" " + " ".join(params) if params else "")
+      + (f" vs {', '.join(peers)}" if peers else "") + (f" (focal_weight {focal})" if "ccbs" in peers else "")
+      + f" on {what}, radius sqrt(2)/4, {limit:g} s limit" + (f", {repeat} runs each" if repeat > 1 else ""))
+header = f"{'scen':>4} {'agents':>6} {'solver':>7} {'run':>3} {'status':>8} {'cpu_s':>8} {'wall_s':>8} {'mem_mb':>7} " \
+         f"{'soc':>11} {'lower_bd':>11} {'soc/lb':>7} {'cpu/peer':>8} {'soc/peer':>8}"
 print(header)
 print("-" * len(header))
+
+def fmt(v, width, digits):
+    return f"{v:>{width}.{digits}f}" if v is not None else f"{'-':>{width}}"
+
+if mode == "grid":
+    mp = os.path.join(data, "movingai", "maps", mapname + ".map")
+    h, w, grid = read_movingai_map(mp)
+    aasipp_map = write(os.path.join(work, "aasipp_map.xml"),
+        f'<?xml version="1.0" ?>\n<root>\n  <map>\n    <grid width="{w}" height="{h}">\n'
+        + "".join(f"      <row>{' '.join(r)}</row>\n" for r in grid) + "    </grid>\n  </map>\n</root>\n")
+    ccbs_map = write(os.path.join(work, "ccbs_map.xml"),
+        f'<?xml version="1.0" ?>\n<root>\n  <map>\n    <width>{w}</width>\n    <height>{h}</height>\n'
+        "    <grid>\n" + "".join(f"      <row>{' '.join(r)}</row>\n" for r in grid) + "    </grid>\n  </map>\n</root>\n")
+elif mode == "roadmap":
+    ccbs_map = os.path.join(instance, "map.xml")
+config_ccbs = ccbs_config() if ccbs_bin else None
+
+best = {}
 for s in scens:
-    scen = os.path.join(data, "movingai", "scen-random", f"{mapname}-random-{s}.scen")
-    if not os.path.exists(scen):
-        sys.exit(f"bench/fleet.sh: {scen}: no such file (bench/fetch-data.sh DEST, then MAPF_DATA=DEST)")
-    lengths = optimal_lengths(scen)
+    if mode == "grid":
+        scen_path = os.path.join(data, "movingai", "scen-random", f"{mapname}-random-{s}.scen")
+    elif mode == "roadmap":
+        scen_path = os.path.join(instance, f"{s}_task.xml")
+    else:
+        scen_path = scene
+    if not os.path.exists(scen_path):
+        sys.exit(f"bench/fleet.sh: {scen_path}: no such file (bench/fetch-data.sh DEST, then MAPF_DATA=DEST)")
+    if mode == "grid":
+        tasks = read_scen(scen_path)
+    elif mode == "roadmap":
+        tasks = read_ccbs_tasks(scen_path)
+    else:
+        import yaml
+        with open(scene) as f:
+            scene_doc = yaml.safe_load(f)
+        tasks = [(None, None, None)] * len(scene_doc["agents"])
+    failed = set()
     for n in agents:
-        if n > len(lengths):
-            print(f"{s:>4} {n:>6}  (the scenario has {len(lengths)} agents)")
+        if n > len(tasks):
+            print(f"{s:>4} {n:>6}  (the task file has {len(tasks)} agents)")
             continue
-        out, err, wall, cpu, mem = run(scen, n)
-        try:
-            js = json.loads(out.strip().splitlines()[-1])
-        except Exception:
-            print(f"{s:>4} {n:>6} {'error':>8} {'-':>8} {wall:>8.2f} {cpu:>8.2f}  {err.strip()[-160:]}")
+        task_xml = None
+        if mode == "roadmap":
+            # The first n agents, for mapf and for Continuous-CBS alike.
+            with open(scen_path) as f:
+                body = f.read()
+            rows = re.findall(r"<agent\b[^>]*>", body)[:n]
+            task_xml = write(os.path.join(work, f"task_{n}.xml"),
+                             '<?xml version="1.0" ?>\n<root>\n' + "\n".join(rows) + "\n</root>\n")
+        if mode == "scene":
+            doc = dict(scene_doc); doc["agents"] = scene_doc["agents"][:n]
+            scene_n = write(os.path.join(work, f"scene_{n}.yaml"), yaml.safe_dump(doc, sort_keys=False))
+        commands = {}
+        if "mapf" not in failed:
+            commands["mapf"] = (mapf_command(scen_path, n, task_xml), mapf_result)
+        if "aa-sipp" in peers and "aa-sipp" not in failed:
+            task, config = aasipp_files(n, tasks)
+            commands["aa-sipp"] = ([aasipp_bin, task, aasipp_map, config], aasipp_result)
+        if "ccbs" in peers and "ccbs" not in failed:
+            task = task_xml if mode == "roadmap" else ccbs_grid_files(n, tasks)
+            commands["ccbs"] = ([ccbs_bin, ccbs_map, task, config_ccbs], ccbs_result)
+        if not commands:
             continue
-        lb = sum(lengths[:n])
-        soc = js.get("soc")
-        status = js.get("status", "?")
-        if soc is not None and not js.get("validated"):
-            status = "invalid"
-        soc_text = f"{soc:>11.2f}" if soc is not None else f"{'-':>11}"
-        ratio = f"{soc / lb:>7.4f}" if soc is not None else f"{'-':>7}"
-        solve = js.get("runtime_s", 0)
-        print(f"{s:>4} {n:>6} {status:>8} {solve:>8.2f} {wall:>8.2f} {cpu:>8.2f} {mem:>7.0f} {soc_text} "
-              f"{lb:>11.2f} {ratio}", flush=True)
+        lb = sum(t[2] for t in tasks[:n]) if mode == "grid" else None
+        runs = {name: [] for name in commands}
+        order = [name for name in names if name in commands]
+        for r in range(repeat):
+            for name in (order if r % 2 == 0 else order[::-1]):
+                cmd, reader = commands[name]
+                out, err, cpu, wall, mem, code = timed(cmd, cwd=work)
+                status, soc, note = reader(out, err, code)
+                if check and name != "mapf" and status == "solved":
+                    note = check_plan(name, n, scen_path, task_xml)
+                runs[name].append((status, cpu, wall, mem, soc, note))
+        for name in order:
+            for r, (status, cpu, wall, mem, soc, note) in enumerate(runs[name]):
+                cpu_ratio = soc_ratio = None
+                if name == "mapf" and len(names) == 2 and len(order) == 2:
+                    peer = runs[order[1]][r]
+                    if peer[1] > 0: cpu_ratio = cpu / peer[1]
+                    if soc is not None and peer[4]: soc_ratio = soc / peer[4]
+                print(f"{s:>4} {n:>6} {name:>7} {r + 1:>3} {status:>8} {cpu:>8.2f} {wall:>8.2f} {mem:>7.0f} "
+                      f"{fmt(soc, 11, 2)} {fmt(lb, 11, 2)} {fmt(soc / lb if soc and lb else None, 7, 4)} "
+                      f"{fmt(cpu_ratio, 8, 3)} {fmt(soc_ratio, 8, 4)}" + (f"  {note}" if note else ""), flush=True)
+        for name in order:
+            solved = [x for x in runs[name] if x[0] == "solved"]
+            if len(solved) * 2 <= len(runs[name]):
+                if not keep_going:
+                    failed.add(name)
+            else:
+                best[(s, name)] = max(best.get((s, name), 0), n)
+        if repeat > 1:
+            # Medians of each solver's runs, and of the pairwise ratios (two solvers only).
+            for name in order:
+                rs = runs[name]
+                socs = [x[4] for x in rs if x[4] is not None]
+                med_soc = statistics.median(socs) if socs else None
+                ratios = ""
+                if name == "mapf" and len(names) == 2 and len(order) == 2:
+                    peer = runs[order[1]]
+                    cr = [a[1] / b[1] for a, b in zip(rs, peer) if b[1] > 0]
+                    sr = [a[4] / b[4] for a, b in zip(rs, peer) if a[4] and b[4]]
+                    ratios = f" {fmt(statistics.median(cr) if cr else None, 8, 3)} " \
+                             f"{fmt(statistics.median(sr) if sr else None, 8, 4)}"
+                ok = sum(1 for x in rs if x[0] == "solved")
+                print(f"{s:>4} {n:>6} {name:>7} {'med':>3} {f'{ok}/{len(rs)}':>8} "
+                      f"{statistics.median(x[1] for x in rs):>8.2f} {statistics.median(x[2] for x in rs):>8.2f} "
+                      f"{statistics.median(x[3] for x in rs):>7.0f} {fmt(med_soc, 11, 2)} {fmt(lb, 11, 2)} "
+                      f"{fmt(med_soc / lb if med_soc and lb else None, 7, 4)}" + ratios, flush=True)
+print("largest agent count solved (by the majority of runs): "
+      + "; ".join(f"scen {s} {name} {best.get((s, name), 0)}" for s in scens for name in names
+                  if mode != "scene" or name == "mapf"))
+if not os.environ.get("FLEET_KEEP"): shutil.rmtree(work, ignore_errors=True)
+else: print("inputs kept in " + work)
 EOF
