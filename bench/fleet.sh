@@ -45,7 +45,8 @@
 # resident set size) of the whole process (for mapf: reading the input, the solver and the
 # validator that checks the plan; for the peers: reading their XML and planning, no log
 # file). A peer past the time limit (AA-SIPP(m) checks its limit only between priority
-# orders) is killed 5 s after it (status timeout). Rows: status, CPU and wall seconds, peak
+# orders) is killed 5 s after it (status timeout). Rows: status, the solver's own seconds
+# (solve_s: mapf's runtime_s, the peers' printed Runtime), wall and CPU seconds, peak
 # memory, sum of costs, the lower bound (grids: the sum of the agents' single-agent shortest
 # times, the scenario's optimal lengths, octile distances without corner cutting, which is
 # what a disc of radius sqrt(2)/4 may do with 8 neighbours, at speed 1) and their ratio; with
@@ -187,12 +188,12 @@ def mapf_result(out, err, code):
     try:
         js = json.loads(out.strip().splitlines()[-1])
     except Exception:
-        return "error", None, (err.strip() or out.strip())[-160:]
+        return "error", None, None, (err.strip() or out.strip())[-160:]
     status = js.get("status", "?")
     soc = js.get("soc") if status == "solved" else None
     if soc is not None and not js.get("validated"):
         status = "invalid"
-    return status, soc, ""
+    return status, soc, js.get("runtime_s"), js.get("message", "")[:160] if status == "error" else ""
 
 def aasipp_files(n, tasks):
     # Map: rows of 0 (free) and 1 (blocked); agents: start.x = column, start.y = row.
@@ -225,14 +226,16 @@ def aasipp_files(n, tasks):
 def aasipp_result(out, err, code):
     solved = re.search(r"Task solved:\s*(\d)", out)
     flow = re.search(r"Flowtime:\s*([0-9.eE+-]+)", out)
-    if code in (137, -9) or (code == 124):
-        return "timeout", None, ""
+    runtime = re.search(r"Runtime:\s*([0-9.eE+-]+)", out)
+    runtime = float(runtime.group(1)) if runtime else None
+    if code in (137, -9):
+        return "timeout", None, None, ""
     if not solved:
-        return "error", None, (out.strip() + err.strip())[-160:]
+        return "error", None, None, (out.strip() + err.strip())[-160:]
     if solved.group(1) != "1":
         reached = re.search(r"Agents solved:\s*(\d+)", out)
-        return "failed", None, f"agents solved {reached.group(1) if reached else '?'}"
-    return "solved", float(flow.group(1)), ""
+        return "failed", None, runtime, f"agents solved {reached.group(1) if reached else '?'}"
+    return "solved", float(flow.group(1)), runtime, ""
 
 def ccbs_config():
     # Optimal CCBS (focal_weight 1) or focal search on the high level (focal_weight > 1),
@@ -259,13 +262,15 @@ def ccbs_grid_files(n, tasks):
 def ccbs_result(out, err, code):
     found = re.search(r"Soulution found:\s*(\w+)", out)  # sic: the program's spelling
     flow = re.search(r"Flowtime:\s*([0-9.eE+-]+)", out)
+    runtime = re.search(r"Runtime:\s*([0-9.eE+-]+)", out)
+    runtime = float(runtime.group(1)) if runtime else None
     if code in (137, -9):
-        return "timeout", None, ""
+        return "timeout", None, None, ""
     if not found:
-        return "error", None, (out.strip() + err.strip())[-160:]
+        return "error", None, None, (out.strip() + err.strip())[-160:]
     if found.group(1) != "true":
-        return "timeout", None, ""  # CCBS stops unsolved only at its time limit
-    return "solved", float(flow.group(1)), ""
+        return "timeout", None, runtime, ""  # CCBS stops unsolved only at its time limit
+    return "solved", float(flow.group(1)), runtime, ""
 
 # ---- --check: mapf's validator on a peer's plan (its log file) ----
 
@@ -326,7 +331,7 @@ what = {"grid": f"{mapname}, {k} neighbours", "roadmap": f"roadmap {instance}",
 print(f"mapf {solver}" + (" " + " ".join(params) if params else "")
       + (f" vs {', '.join(peers)}" if peers else "") + (f" (focal_weight {focal})" if "ccbs" in peers else "")
       + f" on {what}, radius sqrt(2)/4, {limit:g} s limit" + (f", {repeat} runs each" if repeat > 1 else ""))
-header = f"{'scen':>4} {'agents':>6} {'solver':>7} {'run':>3} {'status':>8} {'cpu_s':>8} {'wall_s':>8} {'mem_mb':>7} " \
+header = f"{'scen':>4} {'agents':>6} {'solver':>7} {'run':>3} {'status':>8} {'solve_s':>8} {'wall_s':>8} {'cpu_s':>8} {'mem_mb':>7} " \
          f"{'soc':>11} {'lower_bd':>11} {'soc/lb':>7} {'cpu/peer':>8} {'soc/peer':>8}"
 print(header)
 print("-" * len(header))
@@ -400,18 +405,18 @@ for s in scens:
             for name in (order if r % 2 == 0 else order[::-1]):
                 cmd, reader = commands[name]
                 out, err, cpu, wall, mem, code = timed(cmd, cwd=work)
-                status, soc, note = reader(out, err, code)
+                status, soc, solve, note = reader(out, err, code)
                 if check and name != "mapf" and status == "solved":
                     note = check_plan(name, n, scen_path, task_xml)
-                runs[name].append((status, cpu, wall, mem, soc, note))
+                runs[name].append((status, cpu, wall, mem, soc, note, solve))
         for name in order:
-            for r, (status, cpu, wall, mem, soc, note) in enumerate(runs[name]):
+            for r, (status, cpu, wall, mem, soc, note, solve) in enumerate(runs[name]):
                 cpu_ratio = soc_ratio = None
                 if name == "mapf" and len(names) == 2 and len(order) == 2:
                     peer = runs[order[1]][r]
                     if peer[1] > 0: cpu_ratio = cpu / peer[1]
                     if soc is not None and peer[4]: soc_ratio = soc / peer[4]
-                print(f"{s:>4} {n:>6} {name:>7} {r + 1:>3} {status:>8} {cpu:>8.2f} {wall:>8.2f} {mem:>7.0f} "
+                print(f"{s:>4} {n:>6} {name:>7} {r + 1:>3} {status:>8} {fmt(solve, 8, 2)} {wall:>8.2f} {cpu:>8.2f} {mem:>7.0f} "
                       f"{fmt(soc, 11, 2)} {fmt(lb, 11, 2)} {fmt(soc / lb if soc and lb else None, 7, 4)} "
                       f"{fmt(cpu_ratio, 8, 3)} {fmt(soc_ratio, 8, 4)}" + (f"  {note}" if note else ""), flush=True)
         for name in order:
@@ -435,8 +440,10 @@ for s in scens:
                     ratios = f" {fmt(statistics.median(cr) if cr else None, 8, 3)} " \
                              f"{fmt(statistics.median(sr) if sr else None, 8, 4)}"
                 ok = sum(1 for x in rs if x[0] == "solved")
+                solves = [x[6] for x in rs if x[6] is not None]
                 print(f"{s:>4} {n:>6} {name:>7} {'med':>3} {f'{ok}/{len(rs)}':>8} "
-                      f"{statistics.median(x[1] for x in rs):>8.2f} {statistics.median(x[2] for x in rs):>8.2f} "
+                      f"{fmt(statistics.median(solves) if solves else None, 8, 2)} "
+                      f"{statistics.median(x[2] for x in rs):>8.2f} {statistics.median(x[1] for x in rs):>8.2f} "
                       f"{statistics.median(x[3] for x in rs):>7.0f} {fmt(med_soc, 11, 2)} {fmt(lb, 11, 2)} "
                       f"{fmt(med_soc / lb if med_soc and lb else None, 7, 4)}" + ratios, flush=True)
 print("largest agent count solved (by the majority of runs): "
