@@ -13,7 +13,7 @@
 # Usage: bench/fleet.sh [--agents A,B,...] [--scens 1,2,...] [--time SEC] [--neighborhood K]
 #                       [--map NAME | --ccbs-instance DIR | --scene FILE --roadmap G]
 #                       [--solver NAME] [--param KEY=VALUE]... [--focal W] [--repeat R]
-#                       [--keep-going] [--check]
+#                       [--keep-going] [--check] [--peer-order same|own]
 #   --agents LIST   agent counts (default 100,200,500,1000)
 #   --scens LIST    scenario numbers of MAP-random-N.scen, or task numbers N of
 #                   DIR/N_task.xml (default 1)
@@ -31,6 +31,8 @@
 #   --focal W       Continuous-CBS's focal_weight (default 1: optimal CCBS)
 #   --repeat R      run each task R times, mapf and the peers in turn (A B A B ..., the order
 #                   reversed every other round); rows per run and the medians (default 1)
+#   --peer-order same|own  AA-SIPP(m)'s priorities: mapf's shortest-first order (same, the
+#                   default) or its own shortest_first (straight-line distances)
 #   --check         write the peers' plans (AA-SIPP(m)'s log level 1, timed with it) and check
 #                   each solved one with `mapf validate` (the note after the row)
 #   --keep-going    run larger agent counts after a solver failed a smaller one (by default
@@ -58,10 +60,13 @@
 # two discs collide when closer than the sum of their radii (touching is allowed in all
 # three). Corner cutting: none in all three (mapf forbids a move whose segment meets a blocked
 # cell; the peers check the cells the disc sweeps, which for this radius are the same cells).
-# Model differences that remain: AA-SIPP(m) is given shortest-first priorities (mapf's
-# default order) and random re-ordering on failure (mapf's restarts are random orders with the
-# failed agents first); AA-SIPP(m) plans on grids only and checks its time limit only between
-# orders; the peers do not validate their plans.
+# Model differences that remain: AA-SIPP(m)'s own shortest_first sorts by straight-line
+# distance, mapf's by shortest time around the obstacles, so by default the script hands it the
+# agents already in mapf's order (fifo); on failure it re-orders at random (mapf's restarts are
+# random orders with the failed agents first); AA-SIPP(m) plans on grids only and checks its
+# time limit only between orders; the peers do not validate their plans (--check does).
+# Continuous-CBS's agents are the scenario's first N in the scenario's order (CCBS is optimal:
+# the order does not matter).
 set -e
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
@@ -84,13 +89,13 @@ import json, math, os, re, shutil, statistics, subprocess, sys, tempfile, time
 mapf_bin, data, aasipp_bin, ccbs_bin = sys.argv[1:5]
 args = sys.argv[5:]
 agents, scens, limit, k, mapname = [100, 200, 500, 1000], [1], 60.0, 8, "den520d"
-solver, params, focal, repeat, keep_going, check = "sipp-pp", [], "1", 1, False, False
+solver, params, focal, repeat, keep_going, check, peer_order = "sipp-pp", [], "1", 1, False, False, "same"
 instance = scene = roadmap = None
 i = 0
 while i < len(args):
     a = args[i]
     if a in ("--agents", "--scens", "--time", "--neighborhood", "--map", "--param", "--solver",
-             "--focal", "--repeat", "--ccbs-instance", "--scene", "--roadmap") and i + 1 >= len(args):
+             "--focal", "--repeat", "--ccbs-instance", "--scene", "--roadmap", "--peer-order") and i + 1 >= len(args):
         sys.exit(f"bench/fleet.sh: {a} needs a value")
     if a == "--agents": agents = [int(x) for x in args[i + 1].split(",")]; i += 2
     elif a == "--scens": scens = [int(x) for x in args[i + 1].split(",")]; i += 2
@@ -106,11 +111,14 @@ while i < len(args):
     elif a == "--roadmap": roadmap = args[i + 1]; i += 2
     elif a == "--keep-going": keep_going = True; i += 1
     elif a == "--check": check = True; i += 1
+    elif a == "--peer-order": peer_order = args[i + 1]; i += 2
     else: sys.exit("bench/fleet.sh: unknown argument " + a)
 if (scene is None) != (roadmap is None):
     sys.exit("bench/fleet.sh: --scene and --roadmap go together")
 if k not in (4, 8, 16, 32):
     sys.exit("bench/fleet.sh: --neighborhood must be 4, 8, 16 or 32")
+if peer_order not in ("same", "own"):
+    sys.exit("bench/fleet.sh: --peer-order must be same or own")
 if float(focal) < 1:
     sys.exit("bench/fleet.sh: --focal must be at least 1")
 
@@ -196,21 +204,29 @@ def mapf_result(out, err, code):
     return status, soc, js.get("runtime_s"), js.get("message", "")[:160] if status == "error" else ""
 
 def aasipp_files(n, tasks):
-    # Map: rows of 0 (free) and 1 (blocked); agents: start.x = column, start.y = row.
+    # Map: rows of 0 (free) and 1 (blocked); agents: start.x = column, start.y = row, id = the
+    # agent's index in the scenario. With --peer-order same (the default) the agents are
+    # written in mapf's shortest-first order (the scenario's optimal lengths, which are the
+    # single-agent shortest times of these discs, ties by index) and planned first in, first
+    # out; with --peer-order own AA-SIPP(m) orders them shortest_first itself (by the
+    # straight-line distance from start to goal).
+    agents_in_order = list(enumerate(tasks[:n]))
+    if peer_order == "same":
+        agents_in_order.sort(key=lambda a: (a[1][2], a[0]))
     agent_rows = "\n".join(
         f'    <agent id="{i}" start.x="{s[1]}" start.y="{s[0]}" goal.x="{g[1]}" goal.y="{g[0]}"/>'
-        for i, (s, g, _) in enumerate(tasks[:n]))
+        for i, (s, g, _) in agents_in_order)
     task = write(os.path.join(work, f"aasipp_task_{n}.xml"),
         f'<?xml version="1.0" ?>\n<root>\n  <agents number="{n}">\n'
         f'    <defaultparameters size="{RADIUS}" movespeed="1" rotationspeed="1" '
         f'start.heading="0" goal.heading="whatever"/>\n{agent_rows}\n  </agents>\n</root>\n')
-    # No any-angle moves, 2^k neighbours, no turns, shortest-first with random re-ordering on
-    # failure (as mapf's sipp-pp), no start safe intervals, no log file.
+    # No any-angle moves, 2^k neighbours, no turns, the order above with random re-ordering
+    # on failure (as mapf's restarts), no start safe intervals, no log file (unless --check).
     config = write(os.path.join(work, "aasipp_config.xml"),
         '<?xml version="1.0" ?>\n<root>\n  <algorithm>\n'
         '    <allowanyangle>false</allowanyangle>\n'
         f'    <connectedness>{CONNECTEDNESS}</connectedness>\n'
-        '    <prioritization>shortest_first</prioritization>\n'
+        f'    <prioritization>{"fifo" if peer_order == "same" else "shortest_first"}</prioritization>\n'
         '    <rescheduling>random</rescheduling>\n'
         f'    <timelimit>{limit:g}</timelimit>\n'
         '    <startsafeinterval>0</startsafeinterval>\n'
@@ -280,9 +296,10 @@ def aasipp_plan(log_path, plan_path):
     with open(log_path) as f:
         text = f.read()
     agents = []
-    for m in re.finditer(r"<agent\b[^>]*>(.*?)</agent>", text, re.S):
+    for m in re.finditer(r"<agent\b([^>]*)>(.*?)</agent>", text, re.S):
+        index = int(re.search(r'\bid="(\d+)"', m.group(1)).group(1))
         path, t = [], 0.0
-        for sec in re.finditer(r"<section\b[^>]*>", m.group(1)):
+        for sec in re.finditer(r"<section\b[^>]*>", m.group(2)):
             a = dict(re.findall(r'([\w.]+)="([^"]*)"', sec.group(0)))
             sx, sy, gx, gy = (int(a[key]) for key in ("start.x", "start.y", "goal.x", "goal.y"))
             length = math.hypot(gx - sx, gy - sy)
@@ -295,7 +312,8 @@ def aasipp_plan(log_path, plan_path):
             if length > 0:
                 t += length
                 path.append({"t": t, "x": gx, "y": gy})
-        agents.append({"id": len(agents), "path": path})
+        agents.append({"id": index, "path": path})
+    agents.sort(key=lambda a: a["id"])  # back in the scenario's order
     write(plan_path, json.dumps({"agents": agents}))
     return plan_path
 
