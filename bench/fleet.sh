@@ -52,7 +52,8 @@
 # memory, sum of costs, the lower bound (grids: the sum of the agents' single-agent shortest
 # times, the scenario's optimal lengths, octile distances without corner cutting, which is
 # what a disc of radius sqrt(2)/4 may do with 8 neighbours, at speed 1) and their ratio; with
-# peers, the ratios mapf / peer of CPU time and of sum of costs, pair by pair.
+# one peer, the ratios mapf / peer of CPU time and of sum of costs, pair by pair where both
+# solved (with --repeat, their medians).
 #
 # The same problem for all three: each agent a disc of radius sqrt(2)/4 (mapf --radius, the
 # peers' size / agent_size, both a radius), speed 1, moves between cell centres (2^k
@@ -84,7 +85,7 @@ for peer in "${AASIPP_BIN:-}" "${CCBS_BIN:-}"; do
 done
 [ -x /usr/bin/time ] || { echo "bench/fleet.sh: needs /usr/bin/time (Debian package time)" >&2; exit 2; }
 exec python3 - "$MAPF_BIN" "$MAPF_DATA" "${AASIPP_BIN:-}" "${CCBS_BIN:-}" "$@" <<'EOF'
-import json, math, os, re, shutil, statistics, subprocess, sys, tempfile, time
+import collections, json, math, os, re, shutil, statistics, subprocess, sys, tempfile, time
 
 mapf_bin, data, aasipp_bin, ccbs_bin = sys.argv[1:5]
 args = sys.argv[5:]
@@ -179,6 +180,7 @@ def write(path, text):
 # ---- each solver: a command for a task, and how its output reads ----
 
 def mapf_command(scen_path, n, task_xml):
+    # task_xml: the first n agents' task file (roadmaps) or scene (scenes)
     if mode == "grid":
         cmd = [mapf_bin, "solve", "-m", mp, "-a", scen_path, "-k", str(n),
                "--neighborhood", str(k), "--radius", RADIUS]
@@ -186,7 +188,7 @@ def mapf_command(scen_path, n, task_xml):
         cmd = [mapf_bin, "solve", "--ccbs-map", os.path.join(instance, "map.xml"),
                "--ccbs-task", task_xml, "--radius", RADIUS]
     else:
-        cmd = [mapf_bin, "solve", "--scene", scene_n, "--roadmap", roadmap]
+        cmd = [mapf_bin, "solve", "--scene", task_xml, "--roadmap", roadmap]
     cmd += ["--solver", solver, "--time-limit", str(limit), "--stats-json"]
     for p in params:
         cmd += ["--param", p]
@@ -338,7 +340,120 @@ def check_plan(name, n, scen_path, task_xml):
     problems = js.get("errors", []) + [f"{c['kind']} {c['agents']} t={c['t']}" for c in js.get("collisions", [])]
     return f"INVALID ({len(problems)}): " + "; ".join(map(str, problems[:2]))
 
-# ---- the table ----
+# ---- the runs and the table ----
+
+Run = collections.namedtuple("Run", "status cpu wall mem soc note solve")
+
+def fmt(v, width, digits):
+    return f"{v:>{width}.{digits}f}" if v is not None else f"{'-':>{width}}"
+
+def write_grid_maps():
+    """den520d in AA-SIPP(m)'s and Continuous-CBS's map formats (rows of 0 and 1 with spaces)."""
+    h, w, grid = read_movingai_map(mp)
+    rows = "".join(f"      <row>{' '.join(r)}</row>\n" for r in grid)
+    aasipp = write(os.path.join(work, "aasipp_map.xml"),
+        f'<?xml version="1.0" ?>\n<root>\n  <map>\n    <grid width="{w}" height="{h}">\n'
+        + rows + "    </grid>\n  </map>\n</root>\n")
+    ccbs = write(os.path.join(work, "ccbs_map.xml"),
+        f'<?xml version="1.0" ?>\n<root>\n  <map>\n    <width>{w}</width>\n    <height>{h}</height>\n'
+        "    <grid>\n" + rows + "    </grid>\n  </map>\n</root>\n")
+    return aasipp, ccbs
+
+def read_tasks(s):
+    """The scenario (grid), task file (roadmap) or scene numbered s: its path and its agents."""
+    if mode == "grid":
+        path = os.path.join(data, "movingai", "scen-random", f"{mapname}-random-{s}.scen")
+    elif mode == "roadmap":
+        path = os.path.join(instance, f"{s}_task.xml")
+    else:
+        path = scene
+    if not os.path.exists(path):
+        sys.exit(f"bench/fleet.sh: {path}: no such file (bench/fetch-data.sh DEST, then MAPF_DATA=DEST)")
+    if mode == "grid":
+        return path, read_scen(path)
+    if mode == "roadmap":
+        return path, read_ccbs_tasks(path)
+    return path, [(None, None, None)] * len(scene_doc["agents"])
+
+def first_agents(path, n):
+    """A roadmap task file or scene of the first n agents (for mapf and Continuous-CBS alike)."""
+    if mode == "roadmap":
+        with open(path) as f:
+            rows = re.findall(r"<agent\b[^>]*>", f.read())[:n]
+        return write(os.path.join(work, f"task_{n}.xml"),
+                     '<?xml version="1.0" ?>\n<root>\n' + "\n".join(rows) + "\n</root>\n")
+    if mode == "scene":
+        doc = dict(scene_doc)
+        doc["agents"] = scene_doc["agents"][:n]
+        return write(os.path.join(work, f"scene_{n}.yaml"), yaml.safe_dump(doc, sort_keys=False))
+    return None
+
+def commands_for(path, n, tasks, task_file, failed):
+    """Each solver's command and output reader for the first n agents (not the failed ones)."""
+    commands = {}
+    if "mapf" not in failed:
+        commands["mapf"] = (mapf_command(path, n, task_file), mapf_result)
+    if "aa-sipp" in peers and "aa-sipp" not in failed:
+        task, config = aasipp_files(n, tasks)
+        commands["aa-sipp"] = ([aasipp_bin, task, aasipp_map, config], aasipp_result)
+    if "ccbs" in peers and "ccbs" not in failed:
+        task = task_file if mode == "roadmap" else ccbs_grid_files(n, tasks)
+        commands["ccbs"] = ([ccbs_bin, ccbs_map, task, config_ccbs], ccbs_result)
+    return commands
+
+def run_rounds(commands, order, path, n, task_file):
+    """repeat rounds, the solvers in turn (reversed every other round): each solver's runs."""
+    runs = {name: [] for name in order}
+    for r in range(repeat):
+        for name in (order if r % 2 == 0 else order[::-1]):
+            cmd, reader = commands[name]
+            out, err, cpu, wall, mem, code = timed(cmd, cwd=work)
+            status, soc, solve, note = reader(out, err, code)
+            if check and name != "mapf" and status == "solved":
+                note = check_plan(name, n, path, task_file)
+            runs[name].append(Run(status, cpu, wall, mem, soc, note, solve))
+    return runs
+
+def paired(runs, order):
+    """mapf's runs with the one peer's, round by round, where both solved (one peer only)."""
+    if len(names) != 2 or len(order) != 2:
+        return None
+    return [(a, b) if a.status == b.status == "solved" and b.cpu > 0 else None
+            for a, b in zip(runs["mapf"], runs[order[1]])]
+
+def print_runs(s, n, lb, runs, order):
+    pairs = paired(runs, order)
+    for name in order:
+        for r, run in enumerate(runs[name]):
+            pair = pairs[r] if name == "mapf" and pairs else None
+            cpu_ratio = pair[0].cpu / pair[1].cpu if pair else None
+            soc_ratio = pair[0].soc / pair[1].soc if pair else None
+            print(f"{s:>4} {n:>6} {name:>7} {r + 1:>3} {run.status:>8} {fmt(run.solve, 8, 2)} "
+                  f"{run.wall:>8.2f} {run.cpu:>8.2f} {run.mem:>7.0f} {fmt(run.soc, 11, 2)} "
+                  f"{fmt(lb, 11, 2)} {fmt(run.soc / lb if run.soc and lb else None, 7, 4)} "
+                  f"{fmt(cpu_ratio, 8, 3)} {fmt(soc_ratio, 8, 4)}" + (f"  {run.note}" if run.note else ""),
+                  flush=True)
+
+def median(values):
+    values = [v for v in values if v is not None]
+    return statistics.median(values) if values else None
+
+def print_medians(s, n, lb, runs, order):
+    """Each solver's medians over its runs, and mapf's median ratios over the pairs."""
+    pairs = [p for p in (paired(runs, order) or []) if p]
+    for name in order:
+        rs = runs[name]
+        soc = median(run.soc for run in rs)
+        ratios = ""
+        if name == "mapf" and len(names) == 2 and len(order) == 2:
+            ratios = f" {fmt(median(a.cpu / b.cpu for a, b in pairs), 8, 3)} " \
+                     f"{fmt(median(a.soc / b.soc for a, b in pairs), 8, 4)}"
+        solved = sum(1 for run in rs if run.status == "solved")
+        print(f"{s:>4} {n:>6} {name:>7} {'med':>3} {f'{solved}/{len(rs)}':>8} "
+              f"{fmt(median(run.solve for run in rs), 8, 2)} {median(run.wall for run in rs):>8.2f} "
+              f"{median(run.cpu for run in rs):>8.2f} {median(run.mem for run in rs):>7.0f} "
+              f"{fmt(soc, 11, 2)} {fmt(lb, 11, 2)} {fmt(soc / lb if soc and lb else None, 7, 4)}"
+              + ratios, flush=True)
 
 peers = []
 if aasipp_bin and mode == "grid": peers.append("aa-sipp")
@@ -349,121 +464,45 @@ what = {"grid": f"{mapname}, {k} neighbours", "roadmap": f"roadmap {instance}",
 print(f"mapf {solver}" + (" " + " ".join(params) if params else "")
       + (f" vs {', '.join(peers)}" if peers else "") + (f" (focal_weight {focal})" if "ccbs" in peers else "")
       + f" on {what}, radius sqrt(2)/4, {limit:g} s limit" + (f", {repeat} runs each" if repeat > 1 else ""))
-header = f"{'scen':>4} {'agents':>6} {'solver':>7} {'run':>3} {'status':>8} {'solve_s':>8} {'wall_s':>8} {'cpu_s':>8} {'mem_mb':>7} " \
-         f"{'soc':>11} {'lower_bd':>11} {'soc/lb':>7} {'cpu/peer':>8} {'soc/peer':>8}"
+header = f"{'scen':>4} {'agents':>6} {'solver':>7} {'run':>3} {'status':>8} {'solve_s':>8} {'wall_s':>8} " \
+         f"{'cpu_s':>8} {'mem_mb':>7} {'soc':>11} {'lower_bd':>11} {'soc/lb':>7} {'cpu/peer':>8} {'soc/peer':>8}"
 print(header)
 print("-" * len(header))
 
-def fmt(v, width, digits):
-    return f"{v:>{width}.{digits}f}" if v is not None else f"{'-':>{width}}"
-
 if mode == "grid":
     mp = os.path.join(data, "movingai", "maps", mapname + ".map")
-    h, w, grid = read_movingai_map(mp)
-    aasipp_map = write(os.path.join(work, "aasipp_map.xml"),
-        f'<?xml version="1.0" ?>\n<root>\n  <map>\n    <grid width="{w}" height="{h}">\n'
-        + "".join(f"      <row>{' '.join(r)}</row>\n" for r in grid) + "    </grid>\n  </map>\n</root>\n")
-    ccbs_map = write(os.path.join(work, "ccbs_map.xml"),
-        f'<?xml version="1.0" ?>\n<root>\n  <map>\n    <width>{w}</width>\n    <height>{h}</height>\n'
-        "    <grid>\n" + "".join(f"      <row>{' '.join(r)}</row>\n" for r in grid) + "    </grid>\n  </map>\n</root>\n")
+    aasipp_map, ccbs_map = write_grid_maps()
 elif mode == "roadmap":
     ccbs_map = os.path.join(instance, "map.xml")
+else:
+    import yaml
+    with open(scene) as f:
+        scene_doc = yaml.safe_load(f)
 config_ccbs = ccbs_config() if ccbs_bin else None
 
 best = {}
 for s in scens:
-    if mode == "grid":
-        scen_path = os.path.join(data, "movingai", "scen-random", f"{mapname}-random-{s}.scen")
-    elif mode == "roadmap":
-        scen_path = os.path.join(instance, f"{s}_task.xml")
-    else:
-        scen_path = scene
-    if not os.path.exists(scen_path):
-        sys.exit(f"bench/fleet.sh: {scen_path}: no such file (bench/fetch-data.sh DEST, then MAPF_DATA=DEST)")
-    if mode == "grid":
-        tasks = read_scen(scen_path)
-    elif mode == "roadmap":
-        tasks = read_ccbs_tasks(scen_path)
-    else:
-        import yaml
-        with open(scene) as f:
-            scene_doc = yaml.safe_load(f)
-        tasks = [(None, None, None)] * len(scene_doc["agents"])
-    failed = set()
+    path, tasks = read_tasks(s)
+    failed = set()  # solvers that failed a smaller count of this scenario
     for n in agents:
         if n > len(tasks):
             print(f"{s:>4} {n:>6}  (the task file has {len(tasks)} agents)")
             continue
-        task_xml = None
-        if mode == "roadmap":
-            # The first n agents, for mapf and for Continuous-CBS alike.
-            with open(scen_path) as f:
-                body = f.read()
-            rows = re.findall(r"<agent\b[^>]*>", body)[:n]
-            task_xml = write(os.path.join(work, f"task_{n}.xml"),
-                             '<?xml version="1.0" ?>\n<root>\n' + "\n".join(rows) + "\n</root>\n")
-        if mode == "scene":
-            doc = dict(scene_doc); doc["agents"] = scene_doc["agents"][:n]
-            scene_n = write(os.path.join(work, f"scene_{n}.yaml"), yaml.safe_dump(doc, sort_keys=False))
-        commands = {}
-        if "mapf" not in failed:
-            commands["mapf"] = (mapf_command(scen_path, n, task_xml), mapf_result)
-        if "aa-sipp" in peers and "aa-sipp" not in failed:
-            task, config = aasipp_files(n, tasks)
-            commands["aa-sipp"] = ([aasipp_bin, task, aasipp_map, config], aasipp_result)
-        if "ccbs" in peers and "ccbs" not in failed:
-            task = task_xml if mode == "roadmap" else ccbs_grid_files(n, tasks)
-            commands["ccbs"] = ([ccbs_bin, ccbs_map, task, config_ccbs], ccbs_result)
+        task_file = first_agents(path, n)
+        commands = commands_for(path, n, tasks, task_file, failed)
         if not commands:
             continue
-        lb = sum(t[2] for t in tasks[:n]) if mode == "grid" else None
-        runs = {name: [] for name in commands}
         order = [name for name in names if name in commands]
-        for r in range(repeat):
-            for name in (order if r % 2 == 0 else order[::-1]):
-                cmd, reader = commands[name]
-                out, err, cpu, wall, mem, code = timed(cmd, cwd=work)
-                status, soc, solve, note = reader(out, err, code)
-                if check and name != "mapf" and status == "solved":
-                    note = check_plan(name, n, scen_path, task_xml)
-                runs[name].append((status, cpu, wall, mem, soc, note, solve))
-        for name in order:
-            for r, (status, cpu, wall, mem, soc, note, solve) in enumerate(runs[name]):
-                cpu_ratio = soc_ratio = None
-                if name == "mapf" and len(names) == 2 and len(order) == 2:
-                    peer = runs[order[1]][r]
-                    if peer[1] > 0: cpu_ratio = cpu / peer[1]
-                    if soc is not None and peer[4]: soc_ratio = soc / peer[4]
-                print(f"{s:>4} {n:>6} {name:>7} {r + 1:>3} {status:>8} {fmt(solve, 8, 2)} {wall:>8.2f} {cpu:>8.2f} {mem:>7.0f} "
-                      f"{fmt(soc, 11, 2)} {fmt(lb, 11, 2)} {fmt(soc / lb if soc and lb else None, 7, 4)} "
-                      f"{fmt(cpu_ratio, 8, 3)} {fmt(soc_ratio, 8, 4)}" + (f"  {note}" if note else ""), flush=True)
-        for name in order:
-            solved = [x for x in runs[name] if x[0] == "solved"]
-            if len(solved) * 2 <= len(runs[name]):
-                if not keep_going:
-                    failed.add(name)
-            else:
-                best[(s, name)] = max(best.get((s, name), 0), n)
+        runs = run_rounds(commands, order, path, n, task_file)
+        lb = sum(t[2] for t in tasks[:n]) if mode == "grid" else None
+        print_runs(s, n, lb, runs, order)
         if repeat > 1:
-            # Medians of each solver's runs, and of the pairwise ratios (two solvers only).
-            for name in order:
-                rs = runs[name]
-                socs = [x[4] for x in rs if x[4] is not None]
-                med_soc = statistics.median(socs) if socs else None
-                ratios = ""
-                if name == "mapf" and len(names) == 2 and len(order) == 2:
-                    peer = runs[order[1]]
-                    cr = [a[1] / b[1] for a, b in zip(rs, peer) if b[1] > 0]
-                    sr = [a[4] / b[4] for a, b in zip(rs, peer) if a[4] and b[4]]
-                    ratios = f" {fmt(statistics.median(cr) if cr else None, 8, 3)} " \
-                             f"{fmt(statistics.median(sr) if sr else None, 8, 4)}"
-                ok = sum(1 for x in rs if x[0] == "solved")
-                solves = [x[6] for x in rs if x[6] is not None]
-                print(f"{s:>4} {n:>6} {name:>7} {'med':>3} {f'{ok}/{len(rs)}':>8} "
-                      f"{fmt(statistics.median(solves) if solves else None, 8, 2)} "
-                      f"{statistics.median(x[2] for x in rs):>8.2f} {statistics.median(x[1] for x in rs):>8.2f} "
-                      f"{statistics.median(x[3] for x in rs):>7.0f} {fmt(med_soc, 11, 2)} {fmt(lb, 11, 2)} "
-                      f"{fmt(med_soc / lb if med_soc and lb else None, 7, 4)}" + ratios, flush=True)
+            print_medians(s, n, lb, runs, order)
+        for name in order:
+            if sum(1 for run in runs[name] if run.status == "solved") * 2 > len(runs[name]):
+                best[(s, name)] = max(best.get((s, name), 0), n)
+            elif not keep_going:
+                failed.add(name)
 print("largest agent count solved (by the majority of runs): "
       + "; ".join(f"scen {s} {name} {best.get((s, name), 0)}" for s in scens for name in names
                   if mode != "scene" or name == "mapf"))

@@ -4,8 +4,9 @@ parts (shelf rows 7 x 0.8 with aisles 1.2 wide, a pillar, a pallet at an angle, 
 ramp) on a larger floor, 26 x 17, two blocks of eight shelf rows with cross aisles, and N
 agents (default 100) that alternate between discs of radius 0.25 and boxes 0.4 x 0.3 (the
 bundled scene's two robots), speed 1. Starts and goals are distinct points along the middle of
-the aisles and in the cross aisles (at least 0.7 apart, so no two agents overlap at their starts or at their goals), drawn
-with a seeded random generator: the same N and SEED give the same file.
+the aisles and in the cross aisles, at least 0.7 apart (so no two agents overlap at their
+starts or at their goals) and 0.1 clear of the obstacles, drawn with a seeded random
+generator: the same N and SEED give the same file.
 
 Usage: bench/warehouse-fleet.py [N [SEED]] > scene.yaml
 """
