@@ -45,8 +45,8 @@
 #   CCBS_BIN    the Continuous-CBS binary (unset: not run)
 # Every run is timed by /usr/bin/time -v: CPU seconds (user + system) and peak memory (maximum
 # resident set size) of the whole process (for mapf: reading the input, the solver and the
-# validator that checks the plan; for the peers: reading their XML and planning, no log
-# file). A peer past the time limit (AA-SIPP(m) checks its limit only between priority
+# validator that checks the plan; for the peers: reading their XML and planning; AA-SIPP(m)
+# writes no log unless --check, Continuous-CBS always writes its log). A peer past the time limit (AA-SIPP(m) checks its limit only between priority
 # orders) is killed 5 s after it (status timeout). Rows: status, the solver's own seconds
 # (solve_s: mapf's runtime_s, the peers' printed Runtime), wall and CPU seconds, peak
 # memory, sum of costs, the lower bound (grids: the sum of the agents' single-agent shortest
@@ -66,7 +66,9 @@
 # agents already in mapf's order (fifo); on failure it re-orders at random (mapf's restarts are
 # random orders with the failed agents first); AA-SIPP(m) plans on grids only and checks its
 # time limit only between orders; the peers do not validate their plans (--check does).
-# Continuous-CBS's agents are the scenario's first N in the scenario's order (CCBS is optimal:
+# Continuous-CBS's collision test has tolerances (it bisects to its precision, 1e-7 here, and
+# compares with 1e-8), mapf's validator has none: --check may report overlaps of 1e-7 in
+# Continuous-CBS's plans. Continuous-CBS's agents are the scenario's first N in the scenario's order (CCBS is optimal:
 # the order does not matter).
 set -e
 cd "$(dirname "$0")/.."
