@@ -182,7 +182,7 @@ def write(path, text):
 # ---- each solver: a command for a task, and how its output reads ----
 
 def mapf_command(scen_path, n, task_xml):
-    # task_xml: the first n agents' task file (roadmaps) or scene (scenes)
+    # task_xml: the first n agents' task file (roadmaps)
     if mode == "grid":
         cmd = [mapf_bin, "solve", "-m", mp, "-a", scen_path, "-k", str(n),
                "--neighborhood", str(k), "--radius", RADIUS]
@@ -190,7 +190,7 @@ def mapf_command(scen_path, n, task_xml):
         cmd = [mapf_bin, "solve", "--ccbs-map", os.path.join(instance, "map.xml"),
                "--ccbs-task", task_xml, "--radius", RADIUS]
     else:
-        cmd = [mapf_bin, "solve", "--scene", task_xml, "--roadmap", roadmap]
+        cmd = [mapf_bin, "solve", "--scene", scene, "--roadmap", roadmap, "-k", str(n)]
     cmd += ["--solver", solver, "--time-limit", str(limit), "--stats-json"]
     for p in params:
         cmd += ["--param", p]
@@ -375,20 +375,16 @@ def read_tasks(s):
         return path, read_scen(path)
     if mode == "roadmap":
         return path, read_ccbs_tasks(path)
-    return path, [(None, None, None)] * len(scene_doc["agents"])
+    return path, None  # mapf takes the scene's first n agents (-k) and refuses too large an n
 
 def first_agents(path, n):
-    """A roadmap task file or scene of the first n agents (for mapf and Continuous-CBS alike)."""
-    if mode == "roadmap":
-        with open(path) as f:
-            rows = re.findall(r"<agent\b[^>]*>", f.read())[:n]
-        return write(os.path.join(work, f"task_{n}.xml"),
-                     '<?xml version="1.0" ?>\n<root>\n' + "\n".join(rows) + "\n</root>\n")
-    if mode == "scene":
-        doc = dict(scene_doc)
-        doc["agents"] = scene_doc["agents"][:n]
-        return write(os.path.join(work, f"scene_{n}.yaml"), yaml.safe_dump(doc, sort_keys=False))
-    return None
+    """A roadmap task file of the first n agents (for mapf and Continuous-CBS alike)."""
+    if mode != "roadmap":
+        return None
+    with open(path) as f:
+        rows = re.findall(r"<agent\b[^>]*>", f.read())[:n]
+    return write(os.path.join(work, f"task_{n}.xml"),
+                 '<?xml version="1.0" ?>\n<root>\n' + "\n".join(rows) + "\n</root>\n")
 
 def commands_for(path, n, tasks, task_file, failed):
     """Each solver's command and output reader for the first n agents (not the failed ones)."""
@@ -476,10 +472,6 @@ if mode == "grid":
     aasipp_map, ccbs_map = write_grid_maps()
 elif mode == "roadmap":
     ccbs_map = os.path.join(instance, "map.xml")
-else:
-    import yaml
-    with open(scene) as f:
-        scene_doc = yaml.safe_load(f)
 config_ccbs = ccbs_config() if ccbs_bin else None
 
 best = {}
@@ -487,7 +479,7 @@ for s in scens:
     path, tasks = read_tasks(s)
     failed = set()  # solvers that failed a smaller count of this scenario
     for n in agents:
-        if n > len(tasks):
+        if tasks is not None and n > len(tasks):
             print(f"{s:>4} {n:>6}  (the task file has {len(tasks)} agents)")
             continue
         task_file = first_agents(path, n)
