@@ -155,6 +155,10 @@ std::string statsJson(const Problem& problem, const std::string& solverName,
   o.add("runtime_s", r.stats.runtimeSeconds).add("expanded", r.stats.expanded);
   o.add("generated", r.stats.generated).add("low_level_expanded", r.stats.lowLevelExpanded);
   o.add("low_level_searches", r.stats.lowLevelSearches);
+  if (solved && std::isfinite(r.stats.lowerBound))
+    o.add("lower_bound", r.stats.lowerBound);
+  else
+    o.null("lower_bound");
   o.add("validated", r.validated);
   if (!r.message.empty()) o.add("message", r.message);
   return o.str();

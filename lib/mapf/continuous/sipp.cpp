@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <mapf/continuous/conflict_avoidance.hpp>
 #include <mapf/continuous/constraint_intervals.hpp>
 #include <mapf/continuous/disc_motion.hpp>
 #include <mapf/continuous/goal_distances.hpp>
+#include <mapf/search/focal_list.hpp>
 
 namespace mapf {
 
@@ -19,6 +21,14 @@ struct HeapCmp {
     if (a.f != b.f) return a.f > b.f;
     if (a.toGo != b.toGo) return a.toGo > b.toGo;
     return a.g < b.g;
+  }
+};
+// The focal variant's FOCAL order: fewer conflicts first, then the order above.
+struct FocalCmp {
+  template <class T>
+  bool operator()(const T& a, const T& b) const {
+    if (a.conflicts != b.conflicts) return a.conflicts < b.conflicts;
+    return HeapCmp()(b, a);
   }
 };
 }  // namespace
@@ -41,7 +51,7 @@ int Sipp::newStates(VertexId v, int intervals, int layers) {
   const int first = static_cast<int>(states_.size());
   for (int L = 0; L < layers; ++L)
     for (int k = 0; k < intervals; ++k)
-      states_.push_back(State{v, -1, k, L, kInf, 0, false});
+      states_.push_back(State{v, -1, k, L, kInf, 0, false, 0});
   return first;
 }
 
@@ -57,23 +67,23 @@ int Sipp::blockOf(VertexId v, Constraints& cons) {
 
 SippResult Sipp::plan(VertexId start, VertexId goal, double speed,
                       const std::vector<double>& distToGoal, const AgentConstraints& constraints,
-                      const Deadline& deadline) {
+                      const Deadline& deadline, const SippFocal* focal) {
   constraintIntervals_->set(constraints.vertices, constraints.moves);
   return search(start, goal, speed, [&distToGoal](VertexId v) { return distToGoal[v]; },
                 *constraintIntervals_, constraints.landmarks, constraints.finalArrivalFrom, true,
-                deadline);
+                deadline, focal);
 }
 
 SippResult Sipp::plan(VertexId start, VertexId goal, double speed, GoalDistances& distToGoal,
                       SippConstraints& constraints, const Deadline& deadline) {
-  return search(start, goal, speed, distToGoal, constraints, {}, -kInf, false, deadline);
+  return search(start, goal, speed, distToGoal, constraints, {}, -kInf, false, deadline, nullptr);
 }
 
 template <class Constraints, class Dist>
 SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& distToGoal,
                         Constraints& cons,
                         const std::vector<MoveConstraint>& landmarkMoves, double arriveFrom,
-                        bool flatBound, const Deadline& deadline) {
+                        bool flatBound, const Deadline& deadline, const SippFocal* focal) {
   SippResult result;
   const int n = graph_.numVertices();
   if (static_cast<int>(blocks_.size()) != n) {
@@ -143,6 +153,22 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
   }
 
   HeapCmp cmp;
+  const bool useFocal = focal && focal->w > 1;
+  FocalList<HeapItem, FocalCmp> focalList(useFocal ? focal->w : 1);
+  // Focal variant: the other agents that the step from `par` (waiting there until `dep`,
+  // then moving to v, arriving at g) collides with, and for a final arrival the rest at v.
+  auto stepConflicts = [&](int sid, VertexId v, int L, double g, int par, double dep) {
+    if (par < 0 || !focal->others) return 0;
+    const State& ps = states_[par];
+    const ConflictAvoidance& others = *focal->others;
+    int n = ps.conflicts;
+    if (dep > ps.g) n += others.count(focal->agent, ps.v, ps.v, ps.g, dep);
+    n += others.count(focal->agent, ps.v, v, dep, g);
+    const bool final = v == goal && L == K && blocks_[v].ivs[states_[sid].k].hi == kInf &&
+                       (!targetConstrained || sid == finalSid);
+    if (final) n += others.count(focal->agent, v, v, g, kInf);
+    return n;
+  };
   auto push = [&](int sid, VertexId v, int L, double g, int par, double dep) {
     State& st = states_[sid];
     if (st.g <= g) return;
@@ -152,9 +178,16 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
     st.parent = par;
     st.depart = dep;
     st.closed = false;  // (f is held flat by lb, so a closed state can still improve)
-    heap_.push_back({f, g, L < K ? (*landmarks[L].distTo)[v] : distToGoal(v), sid});
+    const double toGo = L < K ? (*landmarks[L].distTo)[v] : distToGoal(v);
+    if (useFocal) {
+      st.conflicts = stepConflicts(sid, v, L, g, par, dep);
+      focalList.push(f, f, {f, g, toGo, sid, st.conflicts});
+      return;
+    }
+    heap_.push_back({f, g, toGo, sid});
     std::push_heap(heap_.begin(), heap_.end(), cmp);
   };
+  auto stale = [&](const HeapItem& it) { return states_[it.state].closed || it.g > states_[it.state].g; };
   {
     const int first = blockOf(start, cons);
     if (blocks_[start].count == 0 || blocks_[start].ivs[0].lo > 0)
@@ -163,14 +196,19 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
   }
 
   int goalSid = -1;
-  while (!heap_.empty()) {
+  while (useFocal ? !focalList.empty() : !heap_.empty()) {
     if ((result.expanded & 255) == 0 && deadline.expired()) {
       result.status = SippResult::Status::Timeout;
       return result;
     }
-    std::pop_heap(heap_.begin(), heap_.end(), cmp);
-    const HeapItem item = heap_.back();
-    heap_.pop_back();
+    HeapItem item;
+    if (useFocal) {
+      if (!focalList.pop(item, stale)) break;
+    } else {
+      std::pop_heap(heap_.begin(), heap_.end(), cmp);
+      item = heap_.back();
+      heap_.pop_back();
+    }
     const int sid = item.state;
     if (states_[sid].closed || item.g > states_[sid].g) continue;
     states_[sid].closed = true;
@@ -240,6 +278,7 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
   }
   result.status = SippResult::Status::Found;
   result.cost = path.back().t;
+  result.lowerBound = useFocal ? std::min(result.cost, focalList.lowerBound()) : result.cost;
   result.path = std::move(path);
   return result;
 }

@@ -27,6 +27,16 @@
 // and the earliest allowed start of each move, asked for as the search reaches them. CCBS's
 // constraints (AgentConstraints below, constraint_intervals.hpp) and prioritized planning's
 // reservations of earlier agents (reserved_intervals.hpp) are the two implementations.
+// Focal variant (bounded-suboptimal CCBS, as ECBS's low level, Barer et al. 2014): given w
+// >= 1 and the other agents' current paths (conflict_avoidance.hpp), it expands, among the
+// open states with f <= w * f_min, the one whose path so far collides with the fewest other
+// agents, then lower f. Counting every collision of a state's whole path would need the
+// path per state; each state instead adds to its parent's count the agents that its own step
+// collides with (the wait at the parent until departure, then the move, and for a final
+// arrival the rest at the goal forever), so a path's count is the sum over its steps (an
+// agent met in two steps counts twice). The guarantee does not depend on the counts: the
+// arrival found is at most w times the largest f_min seen, which is a lower bound on the
+// optimal arrival (f is admissible and states reopen when improved).
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -75,13 +85,24 @@ class SippConstraints {
 };
 
 class ConstraintIntervals;  // constraint_intervals.hpp
+class ConflictAvoidance;    // conflict_avoidance.hpp
 class GoalDistances;        // goal_distances.hpp
 
 struct SippResult {
   enum class Status { Found, NoPath, Timeout } status = Status::NoPath;
   TimedPath path;  // waypoints; a wait is two consecutive waypoints at one vertex
   double cost = 0;  // arrival time at the goal (for good)
+  /// A lower bound on the optimal arrival under the same constraints: `cost` itself for the
+  /// optimal search; the focal search's largest f_min seen, with cost <= w * lowerBound.
+  double lowerBound = 0;
   long long expanded = 0;
+};
+
+/// The focal variant's settings (see above): with w == 1 the search is the optimal one.
+struct SippFocal {
+  double w = 1;
+  const ConflictAvoidance* others = nullptr;  // the other agents' current paths
+  int agent = -1;                             // the agent planned (its index there)
 };
 
 class Sipp {
@@ -92,9 +113,10 @@ class Sipp {
 
   /// Plans from `start` (at t = 0) to `goal` at `speed` under CCBS constraints; `distToGoal`
   /// from graph.distancesTo(goal).
+  /// `focal`: the focal variant (nullptr or w == 1: the optimal search).
   SippResult plan(VertexId start, VertexId goal, double speed,
                   const std::vector<double>& distToGoal, const AgentConstraints& constraints,
-                  const Deadline& deadline);
+                  const Deadline& deadline, const SippFocal* focal = nullptr);
   /// The same under any SippConstraints (no landmarks, no target constraint), with the
   /// distances to the goal computed as the search asks for them (`distToGoal` reset for
   /// this goal and start).
@@ -106,6 +128,7 @@ class Sipp {
     double f, g;
     double toGo;  // distance left to the goal (tie-break)
     int state;
+    int conflicts = 0;  // focal variant: the state's conflict count when pushed
   };
   // A landmark of the search: its move (from -> to along edge e), window and duration.
   struct Landmark {
@@ -121,7 +144,7 @@ class Sipp {
   SippResult search(VertexId start, VertexId goal, double speed, Dist&& distToGoal,
                     Constraints& constraints,
                     const std::vector<MoveConstraint>& landmarks, double finalArrivalFrom,
-                    bool flatBound, const Deadline& deadline);
+                    bool flatBound, const Deadline& deadline, const SippFocal* focal);
   /// Exact distances to v over the usable graph, cached (landmark moves recur).
   const std::vector<double>& distancesTo(VertexId v);
   /// The first state of v's block in this search (layers x safe intervals), made on first use.
@@ -151,6 +174,7 @@ class Sipp {
     int parent, k, L;
     double g, depart;
     bool closed;
+    int conflicts;  // focal variant: other agents met on the way here (see above)
   };
   std::vector<State> states_;
   std::vector<HeapItem> heap_;

@@ -12,11 +12,13 @@
 #include <vector>
 
 #include <mapf/continuous/agent_graph.hpp>
+#include <mapf/continuous/conflict_avoidance.hpp>
 #include <mapf/continuous/conflicts.hpp>
 #include <mapf/continuous/disc_motion.hpp>
 #include <mapf/continuous/pair_geometry.hpp>
 #include <mapf/continuous/sipp.hpp>
 #include <mapf/model/point_agents.hpp>
+#include <mapf/search/focal_list.hpp>
 
 namespace mapf {
 
@@ -77,6 +79,7 @@ struct CcbsOptions {
   bool swapSplits = false;
   bool linger = false;
   double precision = 0;
+  double w = 1;  // suboptimality bound; > 1: the focal search (ccbs.hpp)
 };
 
 // A conflict of a node with its split and, once classified, both children's replans.
@@ -87,6 +90,8 @@ struct ConflictEntry {
   // Agent i under C_i, agent j under C_j; shared by the children that inherit the entry.
   std::shared_ptr<const SippResult> planI, planJ;
   double deltaI = 0, deltaJ = 0;  // cost increases; +inf when the child has no path
+  // Focal search: the increases of the agents' lower bounds (the heuristic's weights).
+  double lbDeltaI = 0, lbDeltaJ = 0;
 };
 
 struct Node {
@@ -96,6 +101,7 @@ struct Node {
   std::vector<AgentConstraint> landmarks;  // positive (move) constraints
   TimedPath path;
   double pathCost = 0;
+  double pathLowerBound = 0;  // the low level's lower bound for `agent` (focal search)
   double cost = 0;  // sum of costs or makespan of the node's plan
   double lb = 0;    // lower bound on the cost of every solution below this node
   bool classified = false;
@@ -109,6 +115,7 @@ struct OpenItem {
   double lb;
   int numConflicts;
   int id;
+  double cost = 0;  // focal search: FOCAL's tie-break
   bool operator<(const OpenItem& o) const {  // priority_queue: "less" = popped later
     if (lb != o.lb) return lb > o.lb;
     if (numConflicts != o.numConflicts) return numConflicts > o.numConflicts;
@@ -116,10 +123,18 @@ struct OpenItem {
   }
 };
 
+// The focal search's FOCAL order: fewer conflicting pairs, then lower cost.
+struct FewerConflicts {
+  bool operator()(const OpenItem& a, const OpenItem& b) const {
+    if (a.numConflicts != b.numConflicts) return a.numConflicts < b.numConflicts;
+    return a.cost < b.cost;
+  }
+};
+
 class CcbsSearch {
  public:
   CcbsSearch(const Problem& p, const CcbsOptions& o, const Deadline& d)
-      : problem_(p), opt_(o), deadline_(d), n_(p.numAgents()) {}
+      : problem_(p), opt_(o), deadline_(d), n_(p.numAgents()), focalOpen_(o.w) {}
 
   SolveResult run();
 
@@ -132,6 +147,13 @@ class CcbsSearch {
     return c;
   }
   void gatherPaths(int id, std::vector<const TimedPath*>& paths, std::vector<double>& costs) const;
+  // Focal search: each agent's low-level lower bound in node id (a bypass keeps the bound of
+  // the path it replaced: its own is for a child's constraints).
+  std::vector<double> gatherLowerBounds(int id) const;
+  bool focal() const { return opt_.w > 1; }
+  // OPEN (w = 1: a priority queue by lb; w > 1: OPEN/FOCAL, see ccbs.hpp).
+  void pushOpen(OpenItem item);
+  bool popOpen(OpenItem& item);
   AgentConstraints gatherConstraints(int id, int agent) const;
   SippResult lowLevel(int agent, const AgentConstraints& c);
   std::vector<ConflictEntry> conflictsWith(int agent, const std::vector<const TimedPath*>& paths);
@@ -176,6 +198,12 @@ class CcbsSearch {
   std::vector<TimedPath> rootPaths_;
   std::vector<double> rootCosts_;
   std::priority_queue<OpenItem> open_;
+  FocalList<OpenItem, FewerConflicts> focalOpen_;
+  // Focal search: the current node's paths for the low level to avoid, and its agents'
+  // lower bounds.
+  std::unique_ptr<ConflictAvoidance> avoid_;
+  std::vector<double> rootLowerBounds_;
+  std::vector<double> curLowerBounds_;
   SolveStats stats_;
   bool timedOut_ = false;
 };
@@ -206,6 +234,41 @@ void CcbsSearch::gatherPaths(int id, std::vector<const TimedPath*>& paths,
       paths[a] = &rootPaths_[a];
       costs[a] = rootCosts_[a];
     }
+}
+
+std::vector<double> CcbsSearch::gatherLowerBounds(int id) const {
+  std::vector<double> lbs = rootLowerBounds_;
+  std::vector<char> set(n_, 0);
+  for (int k = id; k >= 0; k = nodes_[k].parent) {
+    const Node& nd = nodes_[k];
+    if (nd.agent >= 0 && !set[nd.agent]) {
+      set[nd.agent] = 1;
+      lbs[nd.agent] = nd.pathLowerBound;
+    }
+  }
+  return lbs;
+}
+
+void CcbsSearch::pushOpen(OpenItem item) {
+  if (!focal()) {
+    open_.push(item);
+    return;
+  }
+  const Node& nd = nodes_[item.id];
+  item.cost = nd.cost;
+  // A node whose bound exceeds w * min LB cannot hold a plan within the bound: it enters
+  // FOCAL only when the bound rises to max(lb, cost).
+  focalOpen_.push(item.lb, std::max(item.lb, nd.cost), item);
+}
+
+bool CcbsSearch::popOpen(OpenItem& item) {
+  if (!focal()) {
+    if (open_.empty()) return false;
+    item = open_.top();
+    open_.pop();
+    return true;
+  }
+  return focalOpen_.pop(item, [this](const OpenItem& x) { return x.lb < nodes_[x.id].lb; });
 }
 
 namespace {
@@ -253,7 +316,9 @@ AgentConstraints CcbsSearch::gatherConstraints(int id, int agent) const {
 
 SippResult CcbsSearch::lowLevel(int agent, const AgentConstraints& c) {
   const Agent& a = problem_.agents[agent];
-  SippResult r = sipps_[graphOf_[agent]]->plan(a.start, a.goal, a.speed, dist_[agent], c, deadline_);
+  SippFocal focalSettings{opt_.w, avoid_.get(), agent};
+  SippResult r = sipps_[graphOf_[agent]]->plan(a.start, a.goal, a.speed, dist_[agent], c, deadline_,
+                                               focal() ? &focalSettings : nullptr);
   ++stats_.lowLevelSearches;
   stats_.lowLevelExpanded += r.expanded;
   if (r.status == SippResult::Status::Timeout) timedOut_ = true;
@@ -330,6 +395,9 @@ void addConstraint(AgentConstraints& c, const AgentConstraint& x) {
 double planDelta(const SippResult& r, double oldCost) {
   return r.status == SippResult::Status::Found ? std::max(0.0, r.cost - oldCost) : kInf;
 }
+double lbDelta(const SippResult& r, double oldBound) {
+  return r.status == SippResult::Status::Found ? std::max(0.0, r.lowerBound - oldBound) : kInf;
+}
 }  // namespace
 
 std::shared_ptr<const SippResult> CcbsSearch::replan(int id, const AgentConstraint& extra) {
@@ -374,6 +442,10 @@ bool CcbsSearch::classify(int id, const std::vector<double>& costs, bool& dead) 
     const int i = e.conflict.i, j = e.conflict.j;
     e.deltaI = planDelta(*e.planI, costs[i]);
     e.deltaJ = planDelta(*e.planJ, costs[j]);
+    if (focal()) {
+      e.lbDeltaI = lbDelta(*e.planI, curLowerBounds_[i]);
+      e.lbDeltaJ = lbDelta(*e.planJ, curLowerBounds_[j]);
+    }
     e.classified = true;
     if (e.deltaI == kInf && e.deltaJ == kInf) dead = true;
   }
@@ -383,11 +455,15 @@ bool CcbsSearch::classify(int id, const std::vector<double>& costs, bool& dead) 
 
 double CcbsSearch::heuristic(const Node& node) const {
   if (!opt_.heuristic || makespan()) return 0;
-  // Greedy matching on the cardinal-conflict graph, heaviest edges first.
+  // Greedy matching on the cardinal-conflict graph, heaviest edges first. The focal search
+  // weighs by the increases of the lower bounds (its node bound is their sum: every
+  // solution below raises agent i's cost to at least its child's bound, or j's).
   std::vector<std::pair<double, std::pair<int, int>>> edges;
-  for (const ConflictEntry& e : node.conflicts)
-    if (e.classified && e.deltaI > kCostEps && e.deltaJ > kCostEps)
-      edges.push_back({std::min(e.deltaI, e.deltaJ), {e.conflict.i, e.conflict.j}});
+  for (const ConflictEntry& e : node.conflicts) {
+    const double di = focal() ? e.lbDeltaI : e.deltaI, dj = focal() ? e.lbDeltaJ : e.deltaJ;
+    if (e.classified && di > kCostEps && dj > kCostEps)
+      edges.push_back({std::min(di, dj), {e.conflict.i, e.conflict.j}});
+  }
   std::sort(edges.begin(), edges.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<char> used(n_, 0);
   double h = 0;
@@ -411,10 +487,17 @@ void CcbsSearch::addChild(int parent, int agent, const AgentConstraint& neg,
   if (landmark) child.landmarks.push_back(*landmark);
   child.path = plan.path;
   child.pathCost = plan.cost;
+  child.pathLowerBound = plan.lowerBound;
   std::vector<double> childCosts = costs;
   childCosts[agent] = child.pathCost;
   child.cost = planCost(childCosts);
-  child.lb = std::max(nodes_[parent].lb, child.cost);
+  if (focal()) {
+    std::vector<double> bounds = curLowerBounds_;
+    bounds[agent] = plan.lowerBound;
+    child.lb = std::max(nodes_[parent].lb, planCost(bounds));
+  } else {
+    child.lb = std::max(nodes_[parent].lb, child.cost);
+  }
   // Conflicts of agents whose paths and constraints did not change keep their
   // classification (the same replans would result).
   const int fixedAgent = landmark ? landmark->agent : -1;
@@ -432,8 +515,9 @@ void CcbsSearch::addChild(int parent, int agent, const AgentConstraint& neg,
   childPaths[agent] = &child.path;
   for (ConflictEntry& e : conflictsWith(agent, childPaths)) child.conflicts.push_back(std::move(e));
   const int id = static_cast<int>(nodes_.size());
-  open_.push({child.lb, static_cast<int>(child.conflicts.size()), id});
+  const OpenItem item{child.lb, static_cast<int>(child.conflicts.size()), id};
   nodes_.push_back(std::move(child));
+  pushOpen(item);
   ++stats_.generated;
 }
 
@@ -586,9 +670,12 @@ SolveResult CcbsSearch::run() {
         return res;
       }
     }
-  // Root: independent shortest paths.
+  // Root: independent shortest paths (focal search: each avoiding the paths before it, as
+  // ECBS's root does).
   rootPaths_.resize(n_);
   rootCosts_.resize(n_);
+  rootLowerBounds_.resize(n_);
+  if (focal()) avoid_ = std::make_unique<ConflictAvoidance>(g, detection(), n_);
   for (int a = 0; a < n_; ++a) {
     SippResult r = lowLevel(a, {});
     if (timedOut_) return timeout();
@@ -599,11 +686,13 @@ SolveResult CcbsSearch::run() {
     }
     rootPaths_[a] = std::move(r.path);
     rootCosts_[a] = r.cost;
+    rootLowerBounds_[a] = r.lowerBound;
+    if (avoid_) avoid_->setPath(a, &rootPaths_[a]);
   }
   {
     Node root;
     root.cost = planCost(rootCosts_);
-    root.lb = root.cost;
+    root.lb = focal() ? planCost(rootLowerBounds_) : root.cost;
     std::vector<const TimedPath*> paths(n_);
     for (int a = 0; a < n_; ++a) paths[a] = &rootPaths_[a];
     for (int a = 0; a < n_; ++a) {
@@ -612,23 +701,30 @@ SolveResult CcbsSearch::run() {
         if (auto c = firstConflict(a, *paths[a], b, *paths[b], g, detection()))
           root.conflicts.push_back(entryOf(*c, *paths[a], *paths[b]));
     }
-    open_.push({root.lb, static_cast<int>(root.conflicts.size()), 0});
+    const OpenItem item{root.lb, static_cast<int>(root.conflicts.size()), 0};
     nodes_.push_back(std::move(root));
+    pushOpen(item);
     ++stats_.generated;
   }
 
   std::vector<const TimedPath*> paths;
   std::vector<double> costs;
-  while (!open_.empty()) {
+  while (true) {
     if (deadline_.expired()) timedOut_ = true;
     if (timedOut_) break;
-    const OpenItem top = open_.top();
-    open_.pop();
+    OpenItem top{0, 0, 0};
+    if (!popOpen(top)) break;
     const int id = top.id;
     if (top.lb < nodes_[id].lb) continue;  // a stale entry (the node was reinserted)
     gatherPaths(id, paths, costs);
+    if (focal()) {
+      curLowerBounds_ = gatherLowerBounds(id);
+      for (int a = 0; a < n_; ++a) avoid_->setPath(a, paths[a]);
+    }
     if (nodes_[id].conflicts.empty()) {
       res.status = SolveStatus::Solved;
+      // The least lower bound of OPEN (w = 1: this node's, which is its cost).
+      stats_.lowerBound = focal() ? focalOpen_.lowerBound() : nodes_[id].lb;
       for (int a = 0; a < n_; ++a) res.plan.paths.push_back(*paths[a]);
       std::vector<VertexId> goals;
       for (const Agent& a : problem_.agents) goals.push_back(a.goal);
@@ -641,14 +737,25 @@ SolveResult CcbsSearch::run() {
       if (!classify(id, costs, dead)) break;
       if (dead) continue;  // some conflict cannot be resolved below this node
       if (opt_.bypass && tryBypass(id, paths, costs)) {
-        open_.push({nodes_[id].lb, static_cast<int>(nodes_[id].conflicts.size()), id});
+        pushOpen({nodes_[id].lb, static_cast<int>(nodes_[id].conflicts.size()), id});
         continue;
       }
-      const double lb = std::max(nodes_[id].lb, nodes_[id].cost + heuristic(nodes_[id]));
-      nodes_[id].lb = lb;
-      if (!open_.empty() && lb > open_.top().lb + kCostEps) {
-        open_.push({lb, top.numConflicts, id});
-        continue;
+      if (focal()) {
+        // The bound is the sum of the agents' lower bounds plus the matching; a node whose
+        // bound rose goes back to OPEN (it is popped again if it is still in FOCAL).
+        const double lb = std::max(nodes_[id].lb, planCost(curLowerBounds_) + heuristic(nodes_[id]));
+        if (lb > nodes_[id].lb + kCostEps) {
+          nodes_[id].lb = lb;
+          pushOpen({lb, top.numConflicts, id});
+          continue;
+        }
+      } else {
+        const double lb = std::max(nodes_[id].lb, nodes_[id].cost + heuristic(nodes_[id]));
+        nodes_[id].lb = lb;
+        if (!open_.empty() && lb > open_.top().lb + kCostEps) {
+          open_.push({lb, top.numConflicts, id});
+          continue;
+        }
       }
     }
     ++stats_.expanded;
@@ -752,13 +859,16 @@ class CcbsSolver : public Solver {
     declareParam("precision", "0", ParamDomain::real(0, std::numeric_limits<double>::infinity()),
                  "bisection tolerance (time) of move/move unsafe interval ends; 0: exact to "
                  "double resolution (sound); p > 0 may forbid up to p of safe start times");
+    declareParam("w", "1", ParamDomain::real(1, std::numeric_limits<double>::infinity()),
+                 "suboptimality bound: w > 1 runs the focal search (ECBS-style, both levels), "
+                 "whose plan costs at most w times the optimum; 1: optimal");
   }
   std::string name() const override { return "ccbs"; }
   std::string description() const override {
     return "Continuous-time CBS with SIPP for disc agents of any radius and speed (and shapes with the geometry module: 2D on grids and 2D roadmaps, 3D on 3D roadmaps) on weighted "
            "graphs (sound branching rule)";
   }
-  bool optimal() const override { return true; }
+  bool optimal() const override { return doubleParam("w") == 1; }
 
   SolveResult solve(const Problem& problem, const Deadline& deadline) override {
     SolveResult res;
@@ -807,6 +917,7 @@ class CcbsSolver : public Solver {
     o.swapSplits = boolParam("swap");
     o.linger = boolParam("linger");
     o.precision = doubleParam("precision");
+    o.w = doubleParam("w");
     const auto t0 = std::chrono::steady_clock::now();
     res = keep(std::make_unique<CcbsSearch>(problem, o, deadline)).run();
     res.stats.runtimeSeconds =

@@ -3,6 +3,7 @@
 // a plan and statistics. Solvers are registered by name and declare their parameters by
 // name, so the tool and the benchmark set them from strings (--param key=value).
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -34,6 +35,10 @@ struct SolveStats {
   long long lowLevelExpanded = 0;  ///< low-level (single-agent) search nodes expanded
   long long lowLevelSearches = 0;  ///< low-level searches run
   double runtimeSeconds = 0;       ///< wall-clock time of the run
+  /// A proven lower bound on the optimal cost (the objective's) when the plan was found, from
+  /// solvers that report one (ccbs: the least lower bound of its OPEN list, the cost itself
+  /// when optimal); NaN when not reported.
+  double lowerBound = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// What a solver returns.
