@@ -48,6 +48,8 @@ TEST(ToolBadInput, SolverParametersWithBadValuesAreUsageErrors) {
       {"pp", "seed=abc"},         {"cbsh", "heuristic=xyz"},  {"joint-astar", "max_states=-5"},
       {"cbsh", "wdg_budget=-1"},  {"ccbs", "cardinal=maybe"}, {"ccbs", "precision=nan"},
       {"icbs", "rectangle=maybe"}, {"cbs", "large_target=2"}, {"icts", "pairwise=none"},
+      {"ccbs", "w=0.5"},          {"ccbs", "w=nan"},          {"ccbs", "w=inf"},
+      {"ccbs", "w=abc"},
   };
   for (const auto& [solver, kv] : cases) {
     std::filesystem::remove(plan);

@@ -1,0 +1,300 @@
+// Bounded-suboptimal CCBS (--param w=W, lib/mapf/solvers/ccbs.hpp): every plan goes through
+// the independent validator (mapf::validate), its cost is within w of the optimal ccbs cost,
+// and its reported lower bound is at most the optimum and at most its cost. Also the parts:
+// the focal list (lib/mapf/search/focal_list.hpp) and the continuous conflict avoidance
+// table (lib/mapf/continuous/conflict_avoidance.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io_test_util.hpp"
+#include "random_instances.hpp"
+#include "scratch_path.hpp"
+#include "tool_runner.hpp"
+#include <mapf/api/validate.hpp>
+#include <mapf/continuous/conflict_avoidance.hpp>
+#include <mapf/geometry/register.hpp>
+#include <mapf/io/grid_problem.hpp>
+#include <mapf/io/task_problem.hpp>
+#include <mapf/search/focal_list.hpp>
+#include <mapf/solvers/builtin_solvers.hpp>
+#include <mapf/solvers/solver.hpp>
+
+using namespace mapf;
+using mapf::testing::benchmarkData;
+
+namespace {
+
+// A safety net, not a measure: the searches take seconds at most, and a loaded machine under
+// the sanitizers must never fail them for want of time.
+constexpr double kEnough = 300;  // seconds
+constexpr double kEps = 1e-6;
+const double kRadius = std::sqrt(2.0) / 4;
+
+SolveResult runCcbs(const Problem& p, const std::string& w,
+                    std::vector<std::pair<std::string, std::string>> params = {}) {
+  registerBuiltinSolvers();
+  geometry::registerShapedAgents();
+  auto s = makeSolver("ccbs");
+  EXPECT_TRUE(s != nullptr);
+  if (!w.empty()) s->setParam("w", w);
+  for (auto& [k, v] : params) s->setParam(k, v);
+  return s->solve(p, Deadline::in(kEnough));
+}
+
+// `r` (run with bound w) is valid and within the bounds of the optimal run `opt`.
+void expectBounded(const Problem& p, double w, const SolveResult& opt, const SolveResult& r) {
+  ASSERT_EQ(opt.status, SolveStatus::Solved) << opt.message;
+  ASSERT_EQ(r.status, SolveStatus::Solved) << r.message;
+  const ValidationReport report = validate(p, r.plan);
+  EXPECT_TRUE(report.valid) << (report.errors.empty() ? "collisions" : report.errors.front());
+  const Objective obj = p.rules.objective;
+  const double optimum = opt.costs.value(obj), cost = r.costs.value(obj);
+  EXPECT_NEAR(obj == Objective::Makespan ? report.makespan : report.soc, cost, kEps)
+      << "the solver's own costs";
+  EXPECT_GE(cost, optimum - kEps) << "better than the optimum";
+  EXPECT_LE(cost, w * optimum + kEps) << "w = " << w;
+  ASSERT_TRUE(std::isfinite(r.stats.lowerBound));
+  EXPECT_LE(r.stats.lowerBound, optimum + kEps) << "w = " << w;
+  EXPECT_LE(r.stats.lowerBound, cost + kEps) << "w = " << w;
+  EXPECT_LE(cost, w * r.stats.lowerBound + kEps) << "w = " << w;
+}
+
+// The optimal run, checked itself: valid, its lower bound its cost.
+SolveResult optimalRun(const Problem& p) {
+  SolveResult opt = runCcbs(p, "");
+  if (opt.status == SolveStatus::Solved) {
+    EXPECT_TRUE(validate(p, opt.plan).valid);
+    EXPECT_NEAR(opt.stats.lowerBound, opt.costs.value(p.rules.objective), kEps);
+  }
+  return opt;
+}
+
+// Every bound in `ws` against the optimum; true when the problem has a plan. A problem that
+// has none (random ones may overlap at their ends) has none under any bound either.
+bool expectBoundedForAll(const Problem& p, std::vector<double> ws = {1.05, 1.5, 3}) {
+  const SolveResult opt = optimalRun(p);
+  EXPECT_TRUE(opt.status == SolveStatus::Solved || opt.status == SolveStatus::Infeasible)
+      << statusName(opt.status) << ": " << opt.message;
+  for (double w : ws) {
+    SCOPED_TRACE("w = " + std::to_string(w));
+    const SolveResult r = runCcbs(p, std::to_string(w));
+    if (opt.status == SolveStatus::Solved)
+      expectBounded(p, w, opt, r);
+    else
+      EXPECT_EQ(r.status, opt.status) << r.message;
+  }
+  return opt.status == SolveStatus::Solved;
+}
+
+Problem denseGrid(int agents, int neighborhood, Objective obj = Objective::SumOfCosts) {
+  Problem p = loadGridProblem(benchmarkData("movingai/maps/random-32-32-10.map"),
+                              benchmarkData("movingai/scen-random/random-32-32-10-random-1.scen"),
+                              agents, neighborhood);
+  for (Agent& a : p.agents) a.radius = kRadius;
+  p.rules.objective = obj;
+  return p;
+}
+
+}  // namespace
+
+TEST(SolversCcbsFocal, WithinTheBoundOnAGridOfEightNeighbours) {
+  for (Objective obj : {Objective::SumOfCosts, Objective::Makespan}) {
+    SCOPED_TRACE(objectiveName(obj));
+    expectBoundedForAll(denseGrid(14, 8, obj));
+  }
+}
+
+TEST(SolversCcbsFocal, WithinTheBoundOnRandomGridsWithSpeedsAndRadii) {
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> speed(0.5, 2), radius(0.1, 0.45);
+  int solved = 0;
+  for (int round = 0; round < 8; ++round) {
+    const int k = round % 2 ? 16 : 8;
+    Problem p = test::randomGridProblem(rng, 7, 7, 6, 5, Rules{}, k);
+    for (Agent& a : p.agents) a.radius = radius(rng), a.speed = speed(rng);
+    if (round == 3) p.agents[0].radius = 0;  // a point among discs
+    SCOPED_TRACE("round " + std::to_string(round));
+    solved += expectBoundedForAll(p);
+  }
+  EXPECT_GE(solved, 5);
+}
+
+TEST(SolversCcbsFocal, WithinTheBoundOnRandomRoadmaps) {
+  std::mt19937 rng(77);
+  int solved = 0;
+  for (int round = 0; round < 8; ++round) {
+    Problem p = test::randomRoadmapProblem(rng, 14, 10, 5, Rules{}, round == 7 ? 3 : 2, 5);
+    for (Agent& a : p.agents) a.radius = 0.25;
+    if (round % 3 == 1) p.rules.objective = Objective::Makespan;
+    SCOPED_TRACE("round " + std::to_string(round));
+    solved += expectBoundedForAll(p);
+  }
+  EXPECT_GE(solved, 4);
+}
+
+TEST(SolversCcbsFocal, WithinTheBoundOnContinuousCbsFiles) {
+  const std::string dir = benchmarkData("ccbs/Examples/");
+  expectBoundedForAll(loadCcbsProblem(dir + "roadmap.xml", dir + "roadmap_task.xml"));
+  expectBoundedForAll(loadCcbsProblem(dir + "grid_map.xml", dir + "grid_task.xml", 8));
+}
+
+TEST(SolversCcbsFocal, WithinTheBoundWithShapes) {
+  std::mt19937 rng(9);
+  const char* shapes[] = {"box:0.8x0.5@0.3", "polygon:-0.3,-0.3;0.35,-0.2;0,0.4", "disc:0.3",
+                          "box:0.6x0.6"};
+  int solved = 0;
+  for (int round = 0; round < 4; ++round) {
+    Problem p = test::randomGridProblem(rng, 6, 6, 4, 4, Rules{}, round % 2 ? 16 : 8);
+    for (size_t a = 0; a < p.agents.size(); ++a) {
+      p.agents[a].shape = shapes[(a + round) % 4];
+      p.agents[a].speed = 1 + 0.25 * static_cast<double>(a);
+    }
+    SCOPED_TRACE("round " + std::to_string(round));
+    solved += expectBoundedForAll(p, {1.2, 2});
+  }
+  EXPECT_GE(solved, 2);
+}
+
+TEST(SolversCcbsFocal, WOneIsTheOptimalSearchUnchanged) {
+  // Setting w = 1 is the default: the same plan, found with the same effort.
+  const Problem p = denseGrid(12, 8);
+  const SolveResult byDefault = runCcbs(p, ""), one = runCcbs(p, "1");
+  ASSERT_EQ(byDefault.status, SolveStatus::Solved);
+  ASSERT_EQ(one.status, SolveStatus::Solved);
+  EXPECT_EQ(one.stats.expanded, byDefault.stats.expanded);
+  EXPECT_EQ(one.stats.generated, byDefault.stats.generated);
+  EXPECT_EQ(one.stats.lowLevelExpanded, byDefault.stats.lowLevelExpanded);
+  EXPECT_EQ(one.costs.soc, byDefault.costs.soc);
+  ASSERT_EQ(one.plan.paths.size(), byDefault.plan.paths.size());
+  for (size_t a = 0; a < one.plan.paths.size(); ++a) {
+    ASSERT_EQ(one.plan.paths[a].size(), byDefault.plan.paths[a].size());
+    for (size_t k = 0; k < one.plan.paths[a].size(); ++k) {
+      EXPECT_EQ(one.plan.paths[a][k].v, byDefault.plan.paths[a][k].v);
+      EXPECT_EQ(one.plan.paths[a][k].t, byDefault.plan.paths[a][k].t);
+    }
+  }
+  EXPECT_EQ(one.stats.lowerBound, one.costs.soc);
+}
+
+TEST(SolversCcbsFocal, ABoundAboveOneExpandsFewerNodes) {
+  // Behaviour, not speed: the high-level nodes each search expands.
+  const Problem p = denseGrid(29, 8);
+  const SolveResult opt = runCcbs(p, ""), focal = runCcbs(p, "1.5");
+  expectBounded(p, 1.5, opt, focal);
+  EXPECT_GT(opt.stats.expanded, 30);
+  EXPECT_LT(focal.stats.expanded * 5, opt.stats.expanded);
+}
+
+TEST(SolversCcbsFocal, OptimalOnlyWhenWIsOne) {
+  registerBuiltinSolvers();
+  auto s = makeSolver("ccbs");
+  EXPECT_TRUE(s->optimal());
+  s->setParam("w", "1.1");
+  EXPECT_FALSE(s->optimal());
+  for (const char* bad : {"0.99", "0", "-2", "nan", "inf", "abc", ""})
+    EXPECT_THROW(s->setParam("w", bad), std::invalid_argument) << bad;
+}
+
+TEST(SolversCcbsFocal, ToolReportsTheLowerBound) {
+  const std::string base = "solve -m data/benchmarks/movingai/maps/random-32-32-10.map -a "
+                           "data/benchmarks/movingai/scen-random/random-32-32-10-random-1.scen "
+                           "-k 10 --neighborhood 8 --radius 0.35 -s ccbs --stats-json";
+  const auto field = [](const std::string& json, const std::string& key) {
+    const size_t at = json.find("\"" + key + "\": ");
+    EXPECT_NE(at, std::string::npos) << key << " in " << json;
+    return at == std::string::npos ? std::nan("") : std::stod(json.substr(at + key.size() + 4));
+  };
+  const auto opt = mapf::testing::runTool(base, "focal_opt");
+  ASSERT_EQ(opt.exitCode, 0) << opt.err;
+  EXPECT_DOUBLE_EQ(field(opt.out, "lower_bound"), field(opt.out, "soc"));
+  const auto focal = mapf::testing::runTool(base + " --param w=2", "focal_w2");
+  ASSERT_EQ(focal.exitCode, 0) << focal.err;
+  const double soc = field(opt.out, "soc"), lb = field(focal.out, "lower_bound");
+  EXPECT_LE(lb, soc + kEps);
+  EXPECT_LE(field(focal.out, "soc"), 2 * lb + kEps);
+  EXPECT_NE(focal.out.find("\"validated\": true"), std::string::npos) << focal.out;
+  // Solvers that report no bound write null.
+  const auto pp = mapf::testing::runTool(
+      "solve -m data/benchmarks/movingai/maps/random-32-32-10.map -a "
+      "data/benchmarks/movingai/scen-random/random-32-32-10-random-1.scen -k 3 -s pp --stats-json",
+      "focal_pp");
+  ASSERT_EQ(pp.exitCode, 0) << pp.err;
+  EXPECT_NE(pp.out.find("\"lower_bound\": null"), std::string::npos) << pp.out;
+}
+
+TEST(SolversCcbsFocal, ToolSolvesAScene) {
+  const std::string scene = "data/scenes/crossing_corridors.yaml";
+  const std::string roadmap = mapf::testing::scratchPath("mapf_focal_roadmap.graphml");
+  ASSERT_EQ(mapf::testing::runTool("roadmap build " + scene + " --seed 1 -o " + roadmap, "focal_rm")
+                .exitCode,
+            0);
+  const std::string solve = "solve --scene " + scene + " --roadmap " + roadmap + " -s ccbs --stats-json";
+  const auto opt = mapf::testing::runTool(solve, "focal_scene1");
+  const auto focal = mapf::testing::runTool(solve + " --param w=1.5", "focal_scene2");
+  ASSERT_EQ(opt.exitCode, 0) << opt.err;
+  ASSERT_EQ(focal.exitCode, 0) << focal.err;
+  EXPECT_NE(focal.out.find("\"validated\": true"), std::string::npos) << focal.out;
+  const auto soc = [](const std::string& json) {
+    return std::stod(json.substr(json.find("\"soc\": ") + 7));
+  };
+  EXPECT_LE(soc(focal.out), 1.5 * soc(opt.out) + kEps);
+  EXPECT_GE(soc(focal.out), soc(opt.out) - kEps);
+  std::remove(roadmap.c_str());
+}
+
+// The focal list alone: FOCAL holds exactly the items within w of the least f.
+TEST(FocalList, PopsTheFewestConflictsWithinTheBound) {
+  struct Item {
+    int conflicts;
+    double f;
+  };
+  struct Fewer {
+    bool operator()(const Item& a, const Item& b) const { return a.conflicts < b.conflicts; }
+  };
+  FocalList<Item, Fewer> list(1.5);
+  list.push(10, 10, {5, 10});
+  list.push(14, 14, {1, 14});
+  list.push(16, 16, {0, 16});  // outside 1.5 * 10
+  const auto never = [](const Item&) { return false; };
+  Item x{};
+  ASSERT_TRUE(list.pop(x, never));
+  EXPECT_EQ(x.f, 14);  // fewest conflicts within 15
+  EXPECT_EQ(list.lowerBound(), 10);
+  ASSERT_TRUE(list.pop(x, never));
+  EXPECT_EQ(x.f, 10);  // 16 is still outside
+  ASSERT_TRUE(list.pop(x, never));
+  EXPECT_EQ(x.f, 16);  // the least f now 16
+  EXPECT_EQ(list.lowerBound(), 16);
+  EXPECT_FALSE(list.pop(x, never));
+  // Stale items at OPEN's front are dropped and do not hold the bound down.
+  list.push(1, 1, {0, 1});
+  list.push(20, 20, {0, 20});
+  ASSERT_TRUE(list.pop(x, [](const Item& i) { return i.f == 1; }));
+  EXPECT_EQ(x.f, 20);
+}
+
+// The conflict avoidance table counts each other agent once, with CCBS's disc geometry.
+TEST(ConflictAvoidance, CountsTheAgentsAMotionCollidesWith) {
+  auto g = std::make_shared<Graph>(2);
+  for (int x = 0; x < 6; ++x) g->addVertex({double(x), 0, 0});
+  for (int x = 0; x < 6; ++x) g->addVertex({double(x), 3, 0});
+  const DiscPairGeometry discs({0.4, 0.4, 0.4});
+  ConflictAvoidance table(*g, discs, 3);
+  const TimedPath one{{0, 0}, {1, 1}, {2, 2}};          // east along y = 0, resting at x = 2
+  const TimedPath two{{0, 6}, {1, 7}, {5, 7}, {6, 8}};  // along y = 3
+  table.setPath(1, &one);
+  table.setPath(2, &two);
+  EXPECT_EQ(table.count(0, 2, 1, 3, 4), 1);   // x 2 -> 1 runs into agent 1 resting at 2
+  EXPECT_EQ(table.count(0, 4, 4, 0, 10), 0);  // far from both
+  EXPECT_EQ(table.count(0, 7, 7, 0, 100), 1); // waits where agent 2 waits until t = 5
+  EXPECT_EQ(table.count(1, 2, 2, 0, 1e9), 0); // its own path does not count
+  EXPECT_EQ(table.count(0, 1, 1, 0, kInf), 1); // agent 1 passes x = 1 at t = 1
+  table.setPath(1, nullptr);
+  EXPECT_EQ(table.count(0, 1, 1, 0, kInf), 0);
+}
