@@ -84,6 +84,34 @@ int ConflictAvoidance::count(int agent, VertexId u, VertexId v, double t0, doubl
                              : DiscMotion{at(g_, u), at(g_, v), t0, t1, 0});
 }
 
+void ConflictAvoidance::occupied(int agent, VertexId v, std::vector<TimeInterval>& out) const {
+  out.clear();
+  const Point& p = g_.position(v);
+  cellsOf(p, p, geometry_.reach(agent) + maxReach_, scratch_);
+  const DiscMotion rest = DiscMotion::wait(at(g_, v), 0, kInf, 0);
+  for (CellKey key : scratch_) {
+    auto it = cells_.find(key);
+    if (it == cells_.end()) continue;
+    for (const Entry& e : it->second) {
+      if (e.agent == agent) continue;
+      const DiscMotion other = e.from == e.to ? DiscMotion::wait(at(g_, e.from), e.t0, e.t1, 0)
+                                              : DiscMotion{at(g_, e.from), at(g_, e.to), e.t0, e.t1, 0};
+      const TimeInterval c = geometry_.collisionInterval(agent, rest, e.agent, other);
+      if (!c.empty()) out.push_back(c);
+    }
+  }
+  std::sort(out.begin(), out.end(),
+            [](const TimeInterval& a, const TimeInterval& b) { return a.lo < b.lo; });
+  size_t n = 0;  // merge overlapping intervals (a segment may be listed in several cells)
+  for (const TimeInterval& c : out) {
+    if (n > 0 && c.lo <= out[n - 1].hi)
+      out[n - 1].hi = std::max(out[n - 1].hi, c.hi);
+    else
+      out[n++] = c;
+  }
+  out.resize(n);
+}
+
 int ConflictAvoidance::count(int agent, const DiscMotion& motion) const {
   if (++query_ == 0) {
     std::fill(seen_.begin(), seen_.end(), 0);

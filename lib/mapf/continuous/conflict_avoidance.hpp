@@ -32,6 +32,9 @@ class ConflictAvoidance {
   int count(int agent, const DiscMotion& motion) const;
   /// The same for the move from u to v during [t0, t1] (a wait at u when u == v).
   int count(int agent, VertexId u, VertexId v, double t0, double t1) const;
+  /// The times at which `agent` resting at v would collide with some other agent's current
+  /// path: disjoint open intervals in ascending order (the union of the collision intervals).
+  void occupied(int agent, VertexId v, std::vector<TimeInterval>& out) const;
 
  private:
   struct Entry {

@@ -61,8 +61,32 @@ int Sipp::blockOf(VertexId v, Constraints& cons) {
   if (b.stamp == curStamp_) return b.first;
   b.stamp = curStamp_;
   b.ivs = cons.safeIntervals(v, b.count);
+  if (softSplit_ && v != softGoal_) splitAtOthers(v, b);
   b.first = newStates(v, b.count, layers_);
   return b.first;
+}
+
+void Sipp::splitAtOthers(VertexId v, Block& b) {
+  if (static_cast<int>(pieces_.size()) != graph_.numVertices()) pieces_.resize(graph_.numVertices());
+  softSplit_->others->occupied(softSplit_->agent, v, occupied_);
+  if (occupied_.empty()) return;
+  std::vector<SafeInterval>& out = pieces_[v];
+  out.clear();
+  size_t o = 0;
+  for (int k = 0; k < b.count; ++k) {
+    const SafeInterval iv = b.ivs[k];
+    double lo = iv.lo;
+    while (o < occupied_.size() && occupied_[o].hi <= lo) ++o;
+    for (size_t c = o; c < occupied_.size() && occupied_[c].lo < iv.hi; ++c)
+      for (double cut : {occupied_[c].lo, occupied_[c].hi})
+        if (lo < cut && cut < iv.hi) {
+          out.push_back({lo, cut});
+          lo = cut;
+        }
+    out.push_back({lo, iv.hi});
+  }
+  b.ivs = out.data();
+  b.count = static_cast<int>(out.size());
 }
 
 SippResult Sipp::plan(VertexId start, VertexId goal, double speed,
@@ -85,6 +109,10 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
                         const std::vector<MoveConstraint>& landmarkMoves, double arriveFrom,
                         bool flatBound, const Deadline& deadline, const SippFocal* focal) {
   SippResult result;
+  // Focal variant: safe intervals cut where the other agents pass (see sipp.hpp). The goal
+  // keeps its intervals (its last one is the arrival for good, and the flat bound below).
+  softSplit_ = focal && focal->w > 1 && focal->others ? focal : nullptr;
+  softGoal_ = goal;
   const int n = graph_.numVertices();
   if (static_cast<int>(blocks_.size()) != n) {
     blocks_.assign(n, Block{});
@@ -155,6 +183,7 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
   HeapCmp cmp;
   const bool useFocal = focal && focal->w > 1;
   FocalList<HeapItem, FocalCmp> focalList(useFocal ? focal->w : 1);
+
   // Focal variant: the other agents that the step from `par` (waiting there until `dep`,
   // then moving to v, arriving at g) collides with, and for a final arrival the rest at v.
   auto stepConflicts = [&](int sid, VertexId v, int L, double g, int par, double dep) {
@@ -163,7 +192,7 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
     const ConflictAvoidance& others = *focal->others;
     int n = ps.conflicts;
     if (dep > ps.g) n += others.count(focal->agent, ps.v, ps.v, ps.g, dep);
-    n += others.count(focal->agent, ps.v, v, dep, g);
+    if (ps.v != v) n += others.count(focal->agent, ps.v, v, dep, g);
     const bool final = v == goal && L == K && blocks_[v].ivs[states_[sid].k].hi == kInf &&
                        (!targetConstrained || sid == finalSid);
     if (final) n += others.count(focal->agent, v, v, g, kInf);
@@ -220,6 +249,12 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
       goalSid = sid;
       break;
     }
+    if (softSplit_) {  // wait on into the next piece of the same safe interval
+      const Block& b = blocks_[v];
+      const int k = states_[sid].k;
+      if (sid != finalSid && k + 1 < b.count && b.ivs[k + 1].lo <= leaveBy)
+        push(b.first + L * b.count + k + 1, v, L, b.ivs[k + 1].lo, sid, b.ivs[k + 1].lo);
+    }
     for (int e = graph_.begin(v); e < graph_.end(v); ++e) {
       const VertexId w = graph_.to(e);
       const double dur = graph_.weight(e) / speed;
@@ -273,6 +308,7 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
   TimedPath path;
   for (size_t c = 0; c < chain.size(); ++c) {
     const State& st = states_[chain[c]];
+    if (c > 0 && st.v == path.back().v) continue;  // waiting on (focal variant's pieces)
     if (c > 0 && st.depart > path.back().t) path.push_back({st.depart, path.back().v});
     path.push_back({st.g, st.v});
   }

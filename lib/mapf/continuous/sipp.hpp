@@ -34,7 +34,11 @@
 // path per state; each state instead adds to its parent's count the agents that its own step
 // collides with (the wait at the parent until departure, then the move, and for a final
 // arrival the rest at the goal forever), so a path's count is the sum over its steps (an
-// agent met in two steps counts twice). The guarantee does not depend on the counts: the
+// agent met in two steps counts twice). Earliest arrival dominates within a safe interval
+// only as long as later arrivals gain nothing; to let SIPP wait for another agent to pass,
+// the safe intervals of each vertex but the goal are cut into pieces where the other agents'
+// presence there begins and ends, and a state may wait on into the next piece (a later
+// state of the same vertex). The pieces keep every plan, so f stays admissible. The guarantee does not depend on the counts: the
 // arrival found is at most w times the largest f_min seen, which is a lower bound on the
 // optimal arrival (f is admissible and states reopen when improved).
 #include <memory>
@@ -178,6 +182,14 @@ class Sipp {
   };
   std::vector<State> states_;
   std::vector<HeapItem> heap_;
+  // Focal variant: each vertex's safe intervals cut into pieces at the times the other
+  // agents' paths pass it, so that SIPP may arrive later to let them pass (earliest arrival
+  // no longer dominates once conflicts count); waiting on moves into the next piece.
+  void splitAtOthers(VertexId v, Block& b);
+  const SippFocal* softSplit_ = nullptr;
+  VertexId softGoal_ = kNoVertex;
+  std::vector<std::vector<SafeInterval>> pieces_;
+  std::vector<TimeInterval> occupied_;
 };
 
 }  // namespace mapf
