@@ -25,6 +25,10 @@ struct Result {
   std::optional<double> cost(double c) const {
     return solved() ? std::optional<double>(c) : std::nullopt;
   }
+  std::optional<double> lowerBound() const {
+    return solved() && std::isfinite(r.stats.lowerBound) ? std::optional<double>(r.stats.lowerBound)
+                                                         : std::nullopt;
+  }
 };
 
 // Python values as the tool's --param text: bools are on/off, numbers as Python prints them.
@@ -87,6 +91,7 @@ py::dict statsDict(const Result& res) {
   d["generated"] = res.r.stats.generated;
   d["low_level_expanded"] = res.r.stats.lowLevelExpanded;
   d["low_level_searches"] = res.r.stats.lowLevelSearches;
+  d["lower_bound"] = res.lowerBound();
   d["validated"] = res.r.validated;
   if (!res.r.message.empty()) d["message"] = res.r.message;
   return d;
@@ -178,6 +183,10 @@ and plan (a mapf.Plan, None unless solved).
       .def_property_readonly(
           "low_level_searches", [](const Result& r) { return r.r.stats.lowLevelSearches; },
           "Low-level searches run.")
+      .def_property_readonly(
+          "lower_bound", [](const Result& r) { return r.lowerBound(); },
+          "A proven lower bound on the optimal cost when solved, from solvers that report one "
+          "(ccbs); None otherwise.")
       .def_property_readonly(
           "validated", [](const Result& r) { return r.r.validated; },
           "Whether the independent validator accepted the plan and its costs (every solved "

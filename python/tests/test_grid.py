@@ -30,7 +30,7 @@ def test_result_has_the_fields_of_stats_json(empty8):
     stats = result.to_dict()
     assert list(stats) == ["solved", "status", "solver", "map", "scen", "agents", "soc", "makespan",
                            "fuel", "runtime_s", "expanded", "generated", "low_level_expanded",
-                           "low_level_searches", "validated"]
+                           "low_level_searches", "lower_bound", "validated"]
     for key, value in stats.items():
         assert getattr(result, key) == value, key
     assert stats["map"] == "empty-8-8.map" and stats["agents"] == 4

@@ -44,6 +44,20 @@
 // and conflicts come from lib/continuous/point_headway.hpp through the same rules, so the sum
 // of costs is optimal for that model. A point and a disc collide when the point is inside the
 // disc.
+// Bounded-suboptimal search (parameter w > 1; ECBS, Barer et al. 2014; EECBS, Li et al. 2021):
+// - Node lower bound LB = max(parent's LB, sum (makespan: max) of the agents' low-level lower
+//   bounds), raised by the cardinal matching with weights min(dLB_i, dLB_j), the increases of
+//   the two children's low-level bounds (admissible by the argument above, with the bounds in
+//   place of the optimal costs). OPEN is ordered by LB; FOCAL holds the nodes with max(LB,
+//   cost) <= w * (the largest least LB of OPEN seen), chosen by fewest conflicting pairs, then
+//   lower cost (search/focal_list.hpp). A conflict-free node taken from FOCAL costs at most
+//   w * that bound, which is at most the optimum: the plan is within w of it, and the bound is
+//   reported as SolveStats::lowerBound.
+// - Low level: SIPP's focal variant (continuous/sipp.hpp) with the same w, avoiding the other
+//   agents' current paths of the node (continuous/conflict_avoidance.hpp); the child's path
+//   and its lower bound are kept per node. The root plans the agents in turn, each avoiding
+//   the paths before it.
+// With w = 1 none of this runs: the search is the optimal one above.
 #include <mapf/solvers/solver.hpp>
 
 namespace mapf {
