@@ -277,6 +277,13 @@ TEST(FocalList, PopsTheFewestConflictsWithinTheBound) {
   list.push(20, 20, {0, 20});
   ASSERT_TRUE(list.pop(x, [](const Item& i) { return i.f == 1; }));
   EXPECT_EQ(x.f, 20);
+  // popLeast takes OPEN's front, whatever FOCAL prefers.
+  list.push(30, 30, {9, 30});
+  list.push(31, 31, {0, 31});
+  ASSERT_TRUE(list.popLeast(x, never));
+  EXPECT_EQ(x.f, 30);
+  ASSERT_TRUE(list.pop(x, never));
+  EXPECT_EQ(x.f, 31);
 }
 
 // The conflict avoidance table counts each other agent once, with CCBS's disc geometry.

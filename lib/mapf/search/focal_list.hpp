@@ -48,6 +48,17 @@ class FocalList {
     out = slots_[id].item;
     return true;
   }
+  /// Pops OPEN's front instead (the least f; after dropping stale ones as pop does).
+  template <class Stale>
+  bool popLeast(Item& out, Stale stale) {
+    while (!open_.empty() && stale(slots_[open_.begin()->second].item)) erase(open_.begin()->second);
+    if (open_.empty()) return false;
+    raise(open_.begin()->first);
+    const int id = open_.begin()->second;
+    erase(id);
+    out = slots_[id].item;
+    return true;
+  }
   /// The largest least-f seen (call after pop): the lower bound behind the focal bound.
   double lowerBound() const { return fMin_; }
   /// w times that: every item in FOCAL has a focal value at most this.

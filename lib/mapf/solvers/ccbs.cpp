@@ -204,6 +204,7 @@ class CcbsSearch {
   std::unique_ptr<ConflictAvoidance> avoid_;
   std::vector<double> rootLowerBounds_;
   std::vector<double> curLowerBounds_;
+  long long pops_ = 0;  // focal search: nodes taken from OPEN/FOCAL
   SolveStats stats_;
   bool timedOut_ = false;
 };
@@ -268,7 +269,15 @@ bool CcbsSearch::popOpen(OpenItem& item) {
     open_.pop();
     return true;
   }
-  return focalOpen_.pop(item, [this](const OpenItem& x) { return x.lb < nodes_[x.id].lb; });
+  // Every second node comes from OPEN's front instead (as EES's CLEANUP, Thayer & Ruml 2011,
+  // and EECBS do): when FOCAL's nodes keep their conflicts (a pair resolved by many small
+  // splits, typical of sparse roadmaps), FOCAL alone would sweep them while the bound stays
+  // put. A conflict-free node there is a solution within the bound too: each agent's path
+  // costs at most w times its low-level bound, so the plan at most w times the node's LB,
+  // which is then the least.
+  const auto stale = [this](const OpenItem& x) { return x.lb < nodes_[x.id].lb; };
+  if (++pops_ % 2 == 0) return focalOpen_.popLeast(item, stale);
+  return focalOpen_.pop(item, stale);
 }
 
 namespace {

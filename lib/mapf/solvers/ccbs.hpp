@@ -52,7 +52,8 @@
 //   cost) <= w * (the largest least LB of OPEN seen), chosen by fewest conflicting pairs, then
 //   lower cost (search/focal_list.hpp). A conflict-free node taken from FOCAL costs at most
 //   w * that bound, which is at most the optimum: the plan is within w of it, and the bound is
-//   reported as SolveStats::lowerBound.
+//   reported as SolveStats::lowerBound. Every second node is OPEN's front instead (EES's
+//   CLEANUP), so that the bound rises while FOCAL's nodes keep their conflicts.
 // - Low level: SIPP's focal variant (continuous/sipp.hpp) with the same w, avoiding the other
 //   agents' current paths of the node (continuous/conflict_avoidance.hpp); the child's path
 //   and its lower bound are kept per node. The root plans the agents in turn, each avoiding
