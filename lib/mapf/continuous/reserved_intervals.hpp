@@ -12,6 +12,7 @@
 // nothing could be done). Both are computed when the search first asks and kept: a later
 // agent of the same footprint and speed reuses them, adding only the segments reserved since
 // (the table's lists grow at their ends).
+#include <utility>
 #include <vector>
 
 #include <mapf/continuous/agent_graph.hpp>
@@ -30,9 +31,17 @@ class ReservedIntervals final : public SippConstraints {
 
   /// The agent planned next (any agent of this footprint and speed; PairGeometry names it).
   void setAgent(int agent) { agent_ = agent; }
+  /// Leaves out the segments of the agents a with (*agents)[a] != 0 (null: none), as if
+  /// they were not reserved; set before the first query (the caches keep what they saw).
+  void ignore(const std::vector<char>* agents) { ignored_ = agents; }
 
   const SafeInterval* safeIntervals(VertexId v, int& count) override;
   double earliestDeparture(VertexId from, int e, double t) override;
+
+  /// Forgets what the caches hold about the vertices and edges where the segments `ids` are
+  /// filed (the segments were withdrawn from the table or reinstated: dead segments are left
+  /// out).
+  void invalidate(ReservationTable& table, const std::vector<int>& ids);
 
   /// Bytes held by the caches, about (for a memory budget across footprints and speeds).
   size_t bytes() const;
@@ -58,9 +67,11 @@ class ReservedIntervals final : public SippConstraints {
   const PairGeometry& geometry_;
   double speed_;
   int agent_ = -1;
+  const std::vector<char>* ignored_ = nullptr;
   std::vector<VertexEntry> vertices_;
   std::vector<EdgeEntry> edges_;
   std::vector<int> tableEdge_;  // per edge of graph_: the table's undirected edge
+  std::vector<std::pair<int, int>> graphEdges_;  // per undirected edge of the table: graph_'s (-1: none)
   size_t intervals_ = 0;  // unsafe intervals held
 };
 
