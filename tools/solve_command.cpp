@@ -161,6 +161,10 @@ std::string statsJson(const Problem& problem, const std::string& solverName,
   o.add("runtime_s", r.stats.runtimeSeconds).add("expanded", r.stats.expanded);
   o.add("generated", r.stats.generated).add("low_level_expanded", r.stats.lowLevelExpanded);
   o.add("low_level_searches", r.stats.lowLevelSearches);
+  if (solved && std::isfinite(r.stats.lowerBound))
+    o.add("lower_bound", r.stats.lowerBound);
+  else
+    o.null("lower_bound");
   if (r.stats.iterations >= 0) {  // an anytime solver
     if (r.stats.initialSoc >= 0)
       o.add("initial_soc", r.stats.initialSoc).add("initial_runtime_s", r.stats.initialRuntimeSeconds);
