@@ -48,11 +48,28 @@ TEST(ToolSettings, CcbsRefusesForbiddenConflictSetsItCannotHonour) {
   EXPECT_EQ(standard.exitCode, 0) << standard.out << standard.err;
 }
 
-TEST(ToolSettings, AContinuousCbsFocalWeightIsRefused) {
-  const auto r = runTool(
+TEST(ToolSettings, AContinuousCbsFocalWeightIsCcbssW) {
+  const std::string files =
       "solve --ccbs-map tests/data/ccbs/small_map.xml --ccbs-task tests/data/ccbs/task_small.xml "
-      "--ccbs-config tests/data/ccbs/config_focal.xml",
-      "ccbs_focal");
-  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
-  EXPECT_EQ(r.err.rfind("tests/data/ccbs/config_focal.xml: focal_weight 1.5", 0), 0u) << r.err;
+      "--ccbs-config tests/data/ccbs/config_focal.xml --stats-json";
+  const auto r = runTool(files, "ccbs_focal");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("\"validated\": true"), std::string::npos) << r.out;
+  // the bounded-suboptimal search reports its bound; at w = 1 the bound is the cost itself
+  const auto number = [](const std::string& out, const std::string& key) {
+    const auto at = out.find("\"" + key + "\": ");
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + key.size() + 4));
+  };
+  const double soc = number(r.out, "soc"), bound = number(r.out, "lower_bound");
+  ASSERT_GT(bound, 0) << r.out;
+  EXPECT_LE(soc, 1.5 * bound + 1e-9) << r.out;
+  const auto optimal = runTool(files + " --param w=1", "ccbs_focal_w1");
+  ASSERT_EQ(optimal.exitCode, 0) << optimal.out << optimal.err;
+  EXPECT_LE(soc, 1.5 * number(optimal.out, "soc") + 1e-9);
+  EXPECT_DOUBLE_EQ(number(optimal.out, "lower_bound"), number(optimal.out, "soc"));
+  // a suboptimal solver that bounds nothing refuses it; an optimal one's plan is within it
+  const auto pp = runTool(files + " -s sipp-pp", "ccbs_focal_pp");
+  EXPECT_EQ(pp.exitCode, 2) << pp.out << pp.err;
+  EXPECT_EQ(pp.err.rfind("tests/data/ccbs/config_focal.xml: focal_weight 1.5", 0), 0u) << pp.err;
+  EXPECT_EQ(pp.err.find('\n'), pp.err.size() - 1) << pp.err;
 }

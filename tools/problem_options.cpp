@@ -57,7 +57,8 @@ std::string problemOptionsHelp(SceneWithoutRoadmap scene) {
       --ccbs-map M.xml     Continuous-CBS grid map XML (or a GraphML roadmap) with
       --ccbs-task T.xml    its task file, and optionally
       --ccbs-config C.xml  its config (connectedness -> neighbourhood, agent_size ->
-                           radius, timelimit -> --time-limit when not given)
+                           radius, timelimit -> --time-limit when not given,
+                           focal_weight -> ccbs's --param w)
 Rules (Stern et al. 2019; override the instance file's):
       --forbid LIST        forbidden conflicts, comma-separated from vertex, edge,
                            following, cycle, swapping (closed under dominance:

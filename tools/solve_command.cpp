@@ -74,23 +74,25 @@ Solvers:
   return h;
 }
 
-// Continuous-CBS's config switches become ccbs parameters (before --param, which wins).
-// Its precision is not taken: mapf's CCBS computes interval ends exactly.
+// Continuous-CBS's config switches become ccbs parameters (before --param, which wins); its
+// focal_weight is ccbs's w. Its precision is not taken: mapf's CCBS computes interval ends
+// exactly.
 void applyCcbsConfig(Solver& solver, const Args& args) {
   if (!args.has("--ccbs-config")) return;
   const std::string file = *args.get("--ccbs-config");
   const CcbsConfig c = readCcbsConfig(file);
-  if (c.focalWeight != 1) {
-    char w[32];
-    std::snprintf(w, sizeof w, "%g", c.focalWeight);
-    throw InputError(file, 0, std::string("focal_weight ") + w +
-                                  " asks for a bounded-suboptimal search, which mapf does not offer "
-                                  "yet: its ccbs is optimal (focal_weight 1)");
-  }
+  char w[32];
+  std::snprintf(w, sizeof w, "%.17g", c.focalWeight);
+  // An optimal solver's plan is within any bound; a suboptimal one other than ccbs gives none.
+  if (c.focalWeight != 1 && solver.name() != "ccbs" && !solver.optimal())
+    throw InputError(file, 0, std::string("focal_weight ") + w + " asks for a sum of costs within " +
+                                  w + " times the optimum, which " + solver.name() +
+                                  " does not bound (use ccbs)");
   if (solver.name() != "ccbs") return;
   solver.setParam("cardinal", c.useCardinal ? "on" : "off");
   solver.setParam("disjoint_splitting", c.useDisjointSplitting ? "on" : "off");
   solver.setParam("heuristic", c.hlhType > 0 ? "on" : "off");
+  solver.setParam("w", w);
 }
 
 void applyParams(Solver& solver, const Args& args) {
