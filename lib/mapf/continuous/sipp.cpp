@@ -226,7 +226,9 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
 
   int goalSid = -1;
   while (useFocal ? !focalList.empty() : !heap_.empty()) {
-    if ((result.expanded & 255) == 0 && deadline.expired()) {
+    // Every 32 expansions: with a thousand earlier agents one expansion's unsafe intervals
+    // can take a millisecond, and the limit must hold to a few.
+    if ((result.expanded & 31) == 0 && deadline.expired()) {
       result.status = SippResult::Status::Timeout;
       return result;
     }
