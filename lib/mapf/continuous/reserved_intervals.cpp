@@ -74,7 +74,6 @@ void ReservedIntervals::update(VertexId v, VertexEntry& entry) {
   for (int k = entry.seen; k < size; ++k) {
     if (!table_.live(near[k])) continue;
     const ReservedSegment& s = table_.segment(near[k]);
-    if (ignored_ && (*ignored_)[s.agent]) continue;
     const TimeInterval iv = geometry_.presenceOverlap(s.agent, s.motion, agent_, at);
     if (!iv.empty()) entry.unsafe.push_back(iv);
   }
@@ -114,7 +113,6 @@ void ReservedIntervals::update(VertexId from, int e, EdgeEntry& entry) {
   for (int k = entry.seen; k < size; ++k) {
     if (!table_.live(near[k])) continue;
     const ReservedSegment& s = table_.segment(near[k]);
-    if (ignored_ && (*ignored_)[s.agent]) continue;
     const TimeInterval iv = geometry_.unsafeStarts(agent_, move, s.agent, s.motion);
     if (!iv.empty()) entry.unsafe.push_back(iv);
   }

@@ -31,9 +31,6 @@ class ReservedIntervals final : public SippConstraints {
 
   /// The agent planned next (any agent of this footprint and speed; PairGeometry names it).
   void setAgent(int agent) { agent_ = agent; }
-  /// Leaves out the segments of the agents a with (*agents)[a] != 0 (null: none), as if
-  /// they were not reserved; set before the first query (the caches keep what they saw).
-  void ignore(const std::vector<char>* agents) { ignored_ = agents; }
 
   const SafeInterval* safeIntervals(VertexId v, int& count) override;
   double earliestDeparture(VertexId from, int e, double t) override;
@@ -67,7 +64,6 @@ class ReservedIntervals final : public SippConstraints {
   const PairGeometry& geometry_;
   double speed_;
   int agent_ = -1;
-  const std::vector<char>* ignored_ = nullptr;
   std::vector<VertexEntry> vertices_;
   std::vector<EdgeEntry> edges_;
   std::vector<int> tableEdge_;  // per edge of graph_: the table's undirected edge

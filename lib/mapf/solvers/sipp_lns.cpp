@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include <mapf/continuous/conflicts.hpp>
+#include <mapf/continuous/paths_collide.hpp>
 #include <mapf/solvers/sipp_pp_search.hpp>
 
 namespace mapf {
@@ -61,10 +61,16 @@ class SippLnsSearch {
   std::vector<int> mapNeighbourhood();
   // Adds random agents (not yet in n) until n has `size` agents.
   void fillRandomly(std::vector<int>& n, int size);
-  // Replans the agents of n (a random order) against all others: true when every one found a
-  // path (in `fresh`); with `fallback`, an agent that finds none takes its shortest path and
-  // only a timeout fails.
-  bool replan(const std::vector<int>& n, std::map<int, TimedPath>& fresh, bool fallback);
+  // The repair's replanning: the agents of n (a random order) against all others, each by
+  // planOrSoft; false only on timeout.
+  bool replan(const std::vector<int>& n, std::map<int, TimedPath>& fresh);
+  // A path around every reservation (SIPP) or, when there is none, the one with the fewest
+  // collisions with them (soft SIPP); false on timeout.
+  bool planOrSoft(int a, TimedPath& path);
+  // MAPF-LNS2's collision neighbourhood: a random colliding agent's connected component of
+  // the collision graph, a random walk in it when it is larger than the neighbourhood, and
+  // random agents when it is smaller.
+  std::vector<int> collisionNeighbourhood(const std::vector<std::set<int>>& collisions);
 
   // The improvement's replanning: the agents of n withdrawn from the table and replanned in
   // a random order; kept in the table (true, paths in `fresh`) when every one found a path
@@ -75,15 +81,9 @@ class SippLnsSearch {
   void index(int agent, bool add);
   double cost(int a) const { return paths()[a].empty() ? 0 : paths()[a].back().t; }
   const std::vector<TimedPath>& paths() const { return pp_->paths(); }
-  // The agents colliding with `a` in the current plan (the table holds all of it).
+  // The agents colliding with `a` in the current plan (the table holds all of it), by the
+  // validator's rule (paths_collide.hpp).
   std::set<int> collisionsOf(int a);
-  // The agents that path p of agent a collides with (the others' paths by pathOf, all in the
-  // table), each with whether the first collision is with its rest at its target.
-  std::vector<std::pair<int, bool>> collisions(int a, const TimedPath& p,
-                                               const std::function<const TimedPath&(int)>& pathOf);
-  // For an agent that finds no path around all the others: a path around all but those
-  // resting on its shortest path, or all but those its shortest path meets, or that path.
-  SippResult fewerCollisions(int a, const std::map<int, TimedPath>& fresh);
 
   const Problem& problem_;
   LnsOptions opt_;
@@ -195,8 +195,20 @@ std::vector<int> SippLnsSearch::neighbourhood(Kind kind) {
   return randomNeighbourhood({});
 }
 
-bool SippLnsSearch::replan(const std::vector<int>& n, std::map<int, TimedPath>& fresh,
-                           bool fallback) {
+bool SippLnsSearch::planOrSoft(int a, TimedPath& path) {
+  SippResult r = pp_->planAgent(a);
+  if (r.status == SippResult::Status::Found) {
+    path = std::move(r.path);
+    return true;
+  }
+  if (r.status == SippResult::Status::Timeout) return false;
+  SoftSippResult soft = pp_->planAgentSoft(a);
+  if (soft.status != SippResult::Status::Found) return false;  // (timed out: the target is reachable)
+  path = std::move(soft.path);
+  return true;
+}
+
+bool SippLnsSearch::replan(const std::vector<int>& n, std::map<int, TimedPath>& fresh) {
   std::vector<int> order = n;
   std::shuffle(order.begin(), order.end(), rng_);
   for (int a : order) inSet_[a] = 1;
@@ -206,22 +218,17 @@ bool SippLnsSearch::replan(const std::vector<int>& n, std::map<int, TimedPath>& 
   for (int a : order) inSet_[a] = 0;
   for (int a : order) {
     if (deadline_.expired()) return false;
-    SippResult r = pp_->planAgent(a);
-    if (r.status == SippResult::Status::Timeout) return false;
-    if (r.status != SippResult::Status::Found) {
-      if (!fallback) return false;
-      r = fewerCollisions(a, fresh);
-      if (r.status != SippResult::Status::Found) return false;  // (timed out)
-    }
-    pp_->reserve(a, r.path);
-    fresh[a] = std::move(r.path);
+    TimedPath path;
+    if (!planOrSoft(a, path)) return false;
+    pp_->reserve(a, path);
+    fresh[a] = std::move(path);
   }
   return true;
 }
 
-std::vector<std::pair<int, bool>> SippLnsSearch::collisions(
-    int a, const TimedPath& p, const std::function<const TimedPath&(int)>& pathOf) {
+std::set<int> SippLnsSearch::collisionsOf(int a) {
   const ReservationTable& table = pp_->table();
+  const TimedPath& p = paths()[a];
   std::set<int> near;
   auto add = [&](const std::vector<int>& segments) {
     for (int s : segments)
@@ -231,47 +238,48 @@ std::vector<std::pair<int, bool>> SippLnsSearch::collisions(
     add(table.nearVertex(p[k].v));
     if (k + 1 < p.size() && p[k + 1].v != p[k].v) add(table.nearEdge(table.edgeOf(p[k].v, p[k + 1].v)));
   }
-  std::vector<std::pair<int, bool>> colliding;
+  std::set<int> colliding;
   for (int b : near)
-    if (auto c = firstConflict(a, p, b, pathOf(b), problem_.g(), pp_->geometry()))
-      colliding.push_back({b, c->sj.t1 == kInf});
+    if (pathsCollide(problem_, pp_->geometry(), a, p, b, paths()[b])) colliding.insert(b);
   return colliding;
 }
 
-std::set<int> SippLnsSearch::collisionsOf(int a) {
-  std::set<int> agents;
-  for (auto [b, rest] : collisions(a, paths()[a], [this](int b) -> const TimedPath& { return paths()[b]; }))
-    agents.insert(b);
-  return agents;
-}
-
-SippResult SippLnsSearch::fewerCollisions(int a, const std::map<int, TimedPath>& fresh) {
-  SippResult r;
-  r.path = pp_->alonePath(a);
-  if (r.path.empty()) {  // (timed out)
-    r.status = SippResult::Status::Timeout;
-    return r;
-  }
-  r.status = SippResult::Status::Found;
-  auto pathOf = [&](int b) -> const TimedPath& {
-    auto it = fresh.find(b);
-    return it != fresh.end() ? it->second : paths()[b];
-  };
-  const std::vector<std::pair<int, bool>> met = collisions(a, r.path, pathOf);
-  std::vector<char> ignored(n_, 0);
-  bool blockers = false;
-  for (auto [b, rest] : met)
-    if (rest) ignored[b] = blockers = 1;
-  for (int round = blockers ? 0 : 1; round < 2; ++round) {
-    if (round == 1) {
-      if (met.empty()) break;
-      for (auto [b, rest] : met) ignored[b] = 1;
+std::vector<int> SippLnsSearch::collisionNeighbourhood(
+    const std::vector<std::set<int>>& collisions) {
+  std::vector<int> colliding;
+  for (int a = 0; a < n_; ++a)
+    if (!collisions[a].empty()) colliding.push_back(a);
+  const int centre = colliding[std::uniform_int_distribution<size_t>(0, colliding.size() - 1)(rng_)];
+  // Its connected component, breadth first.
+  std::vector<int> component{centre};
+  inSet_[centre] = 1;
+  for (size_t q = 0; q < component.size(); ++q)
+    for (int b : collisions[component[q]])
+      if (!inSet_[b]) {
+        inSet_[b] = 1;
+        component.push_back(b);
+      }
+  for (int b : component) inSet_[b] = 0;
+  if (static_cast<int>(component.size()) <= opt_.neighborhood)
+    return randomNeighbourhood(std::move(component));
+  // A random walk on the collision graph from the centre until it has met enough agents
+  // (bounded: a walk may circle in a dense part of the component).
+  std::vector<int> n{centre};
+  inSet_[centre] = 1;
+  int at = centre;
+  for (long long step = 0; static_cast<int>(n.size()) < opt_.neighborhood &&
+                           step < 100LL * opt_.neighborhood; ++step) {
+    const std::set<int>& next = collisions[at];
+    auto it = next.begin();
+    std::advance(it, std::uniform_int_distribution<size_t>(0, next.size() - 1)(rng_));
+    at = *it;
+    if (!inSet_[at]) {
+      inSet_[at] = 1;
+      n.push_back(at);
     }
-    SippResult some = pp_->planAgentIgnoring(a, ignored);
-    if (some.status == SippResult::Status::Timeout) return some;
-    if (some.status == SippResult::Status::Found) return some;
   }
-  return r;
+  for (int b : n) inSet_[b] = 0;
+  return n;
 }
 
 bool SippLnsSearch::repair(std::string& why) {
@@ -282,11 +290,7 @@ bool SippLnsSearch::repair(std::string& why) {
     if (paths[a].empty()) rest.push_back(a);
   std::shuffle(rest.begin(), rest.end(), rng_);
   for (int a : rest) {
-    if (deadline_.expired()) return false;
-    SippResult r = pp_->planAgent(a);
-    if (r.status == SippResult::Status::NoPath) r = fewerCollisions(a, {});
-    if (r.status != SippResult::Status::Found) return false;  // (timed out)
-    paths[a] = std::move(r.path);
+    if (deadline_.expired() || !planOrSoft(a, paths[a])) return false;
     pp_->reserve(a, paths[a]);
   }
   // Its collisions, as pairs (the table holds every path).
@@ -305,27 +309,9 @@ bool SippLnsSearch::repair(std::string& why) {
       return false;
     }
     ++repairIterations_;
-    // A colliding agent, its partners and other colliding agents.
-    std::vector<int> colliding;
-    for (int a = 0; a < n_; ++a)
-      if (!collisions[a].empty()) colliding.push_back(a);
-    const int centre = colliding[std::uniform_int_distribution<size_t>(0, colliding.size() - 1)(rng_)];
-    std::vector<int> partners(collisions[centre].begin(), collisions[centre].end());
-    std::shuffle(partners.begin(), partners.end(), rng_);
-    std::shuffle(colliding.begin(), colliding.end(), rng_);
-    std::vector<int> n{centre};
-    inSet_[centre] = 1;
-    for (const std::vector<int>* from : {&partners, &colliding})
-      for (int b : *from)
-        if (!inSet_[b] && static_cast<int>(n.size()) < opt_.neighborhood) {
-          inSet_[b] = 1;
-          n.push_back(b);
-        }
-    for (int b : n) inSet_[b] = 0;
-    n = randomNeighbourhood(std::move(n));
-
+    const std::vector<int> n = collisionNeighbourhood(collisions);
     std::map<int, TimedPath> fresh;
-    if (!replan(n, fresh, true)) continue;  // timed out: the loop ends
+    if (!replan(n, fresh)) continue;  // timed out: the loop ends
     // The table now holds the new plan: only the pairs with an agent of n change.
     std::map<int, TimedPath> old;
     for (auto& [a, p] : fresh) {
@@ -349,7 +335,7 @@ bool SippLnsSearch::repair(std::string& why) {
     }
     const long long after = pairsOf(now);
     for (int a : n) inSet_[a] = 0;
-    if (after < before) {
+    if (after <= before) {  // (MAPF-LNS2 keeps a plan with as many collisions: it moves on)
       collisions = std::move(now);
       pairs += after - before;
     } else {

@@ -6,18 +6,16 @@
 //
 // 1. First plan: sipp-pp's priority orders (parameter order, then its restarts) for at most a
 //    share of the time (parameter initial-share) or a number of orders (initial-orders).
-// 2. Repair, when no order succeeded within that: a simplification of MAPF-LNS2. The agents
-//    the last order did not plan are planned by SIPP against the reservations of those
-//    planned so far; an agent that finds no path takes, in this order of preference, a path
-//    around all the others but those whose rest at their targets its shortest path meets,
-//    a path around all but the agents its shortest path meets at all, or its shortest path
-//    (ignoring everyone): the plan has collisions. Then, repeatedly, a neighbourhood of
-//    colliding agents (a random one of them, the agents it collides with, other colliding
-//    agents) is replanned in a random order the same way against all the others, and the
-//    new paths are kept when the number of colliding pairs drops, until none is left.
-//    MAPF-LNS2 replans with a SIPP that minimises the number of collisions over soft
-//    reservations; this one only chooses which reservations to leave out (whole agents), so
-//    it can stall where MAPF-LNS2 would not (it then ends at the time limit, status timeout).
+// 2. Repair, when no order succeeded within that: MAPF-LNS2 in continuous time. The agents
+//    the last order did not plan are planned against the reservations of those planned so
+//    far, by SIPP or, when it finds no path, by soft SIPP (soft_sipp.hpp: the fewest
+//    collisions with the reservations, then the earliest arrival): the plan has collisions.
+//    Then, repeatedly, a neighbourhood from the collision graph (a random colliding agent's
+//    connected component; a random walk in it when larger than `neighborhood`, random agents
+//    added when smaller) is replanned in a random order the same way against all the others,
+//    and kept when the number of colliding pairs (by the validator's rule, paths_collide.hpp)
+//    does not grow, until none is left. A pair no plan can separate keeps it going until the
+//    time limit (status timeout).
 // 3. Improvement until the time limit (or parameter iterations): a neighbourhood of
 //    `neighborhood` agents is removed and replanned by SIPP in a random order against the
 //    reservations of all the others; the new paths are kept when the sum of costs drops,

@@ -282,14 +282,14 @@ SippResult SippPpSearch::planAgent(int agent) {
   return r;
 }
 
-SippResult SippPpSearch::planAgentIgnoring(int agent, const std::vector<char>& ignored) {
+SoftSippResult SippPpSearch::planAgentSoft(int agent) {
   const Agent& ag = problem_.agents[agent];
-  const SpeedClass& c = classes_[classOf_[agent]];
-  ReservedIntervals some(*table_, problem_.g(), *graphs_[c.graph], *geometry_, c.speed);
-  some.setAgent(agent);
-  some.ignore(&ignored);
+  const int graph = graphOf_[agent];
+  if (softSipps_.empty()) softSipps_.resize(graphs_.size());
+  if (!softSipps_[graph])
+    softSipps_[graph] = std::make_unique<SoftSipp>(*table_, problem_.g(), *graphs_[graph], *geometry_);
   GoalDistances& dist = distancesOf(agent);
-  SippResult r = sipps_[graphOf_[agent]]->plan(ag.start, ag.goal, ag.speed, dist, some, deadline_);
+  SoftSippResult r = softSipps_[graph]->plan(agent, ag.start, ag.goal, ag.speed, dist, deadline_);
   ++stats_.lowLevelSearches;
   stats_.lowLevelExpanded += r.expanded;
   stats_.expanded += r.expanded;

@@ -15,6 +15,7 @@
 #include <mapf/continuous/reservation_table.hpp>
 #include <mapf/continuous/reserved_intervals.hpp>
 #include <mapf/continuous/sipp.hpp>
+#include <mapf/continuous/soft_sipp.hpp>
 #include <mapf/solvers/solver.hpp>
 
 namespace mapf {
@@ -76,8 +77,9 @@ class SippPpSearch {
   void holdCaches();
   /// Plans `agent` by SIPP against the current reservations (not reserving it).
   SippResult planAgent(int agent);
-  /// The same, leaving out the reservations of the agents b with ignored[b] != 0.
-  SippResult planAgentIgnoring(int agent, const std::vector<char>& ignored);
+  /// Plans `agent` by soft SIPP (soft_sipp.hpp) against the current reservations: the
+  /// fewest collisions with them, then the earliest arrival (not reserving it).
+  SoftSippResult planAgentSoft(int agent);
   /// The agent's shortest path ignoring every other agent (computed once).
   const TimedPath& alonePath(int agent);
   /// The agent's single-agent shortest time.
@@ -125,6 +127,7 @@ class SippPpSearch {
   std::unique_ptr<PairGeometry> geometry_;
   std::vector<std::unique_ptr<AgentGraph>> graphs_;  // one per distinct footprint
   std::vector<std::unique_ptr<Sipp>> sipps_;
+  std::vector<std::unique_ptr<SoftSipp>> softSipps_;  // one per footprint, made on first use
   std::vector<std::unique_ptr<GoalDistances>> distances_;  // one per footprint, reset per agent
   std::vector<std::unique_ptr<GoalDistances>> agentDistances_;  // (options.agentDistances)
   size_t distanceBytes_ = 0;
