@@ -180,7 +180,7 @@ SoftSippResult SoftSipp::plan(int agent, VertexId start, VertexId goal, double s
   HeapCmp cmp;
   push(start, 0, vertexTimeline(start).count[0], 0.0, -1, 0.0, false);
   while (!heap_.empty()) {
-    if ((result.expanded & 255) == 0 && deadline.expired()) {
+    if ((result.expanded & 31) == 0 && deadline.expired()) {
       result.status = SippResult::Status::Timeout;
       return result;
     }
