@@ -3,7 +3,8 @@
 // dense sampling, on 2^k grids, Continuous-CBS roadmaps, a GraphML roadmap and scenes, with
 // discs of mixed radii and speeds, points, boxes and polygons; the improvement never raises
 // the sum of costs, a seed and a bound on iterations give one plan, the repair of a first
-// plan whose order fails, the progress reports (library and tool), limits, refusals.
+// plan whose order fails (up to 80 discs on a roadmap), the progress reports (library and
+// tool), limits, refusals.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -278,6 +279,18 @@ TEST(SolversSippLns, RepairsAFleetOnARoadmap) {
     expectValid(p, run);
     EXPECT_GT(run.result.stats.repairIterations, 0);
   }
+}
+
+TEST(SolversSippLns, RepairsEightyDiscsOnTheSparseRoadmap) {
+  // 80 large discs of task 3 and one priority order, which fails: the repair's soft SIPP
+  // (fewest collisions) and collision-graph neighbourhoods resolve every collision (leaving
+  // out whole agents' reservations instead, the repair stalled at several colliding pairs).
+  Problem p = loadRoadmapProblem(benchmarkData("ccbs/Instances/roadmaps/sparse/map.xml"),
+                                 benchmarkData("ccbs/Instances/roadmaps/sparse/3_task.xml"), 80);
+  for (Agent& a : p.agents) a.radius = kDisc;
+  const LnsRun run = runLns(p, {{"initial-orders", "1"}, {"iterations", "1"}}, 120);
+  expectValid(p, run);
+  EXPECT_GT(run.result.stats.repairIterations, 0);
 }
 
 TEST(SolversSippLns, InfeasibleOnlyWhenProvenTimeoutOtherwise) {
