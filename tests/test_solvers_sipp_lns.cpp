@@ -140,7 +140,7 @@ TEST(SolversSippLns, ImprovesTheFirstPlan) {
   const Problem p = movingAi("random-32-32-10.map", "random-32-32-10-random-1.scen", 100, 8, kDisc);
   for (const std::string kind : {"adaptive", "agent", "random", "map"}) {
     SCOPED_TRACE(kind);
-    const LnsRun run = runLns(p, {{"neighborhood-kind", kind}, {"iterations", "150"}});
+    const LnsRun run = runLns(p, {{"neighborhood_kind", kind}, {"iterations", "150"}});
     expectValid(p, run);
     EXPECT_LT(run.result.costs.soc, run.result.stats.initialSoc);
     EXPECT_GT(run.reports.size(), 1u);
@@ -255,7 +255,7 @@ TEST(SolversSippLns, RepairsAFirstPlanWhoseOrderFails) {
   // and the neighbourhood of the two is replanned until neither collides.
   for (const std::string seed : {"0", "1", "2", "3"}) {
     SCOPED_TRACE("seed " + seed);
-    const LnsRun run = runLns(p, {{"order", "given"}, {"initial-orders", "1"}, {"seed", seed}});
+    const LnsRun run = runLns(p, {{"order", "given"}, {"initial_orders", "1"}, {"seed", seed}});
     expectValid(p, run);
     EXPECT_GT(run.result.stats.repairIterations, 0);
     EXPECT_EQ(run.result.stats.generated, 1);  // one order
@@ -275,7 +275,7 @@ TEST(SolversSippLns, RepairsAFleetOnARoadmap) {
   for (Agent& a : p.agents) a.radius = kDisc;
   for (const std::string order : {"given", "shortest-first", "random"}) {
     SCOPED_TRACE(order);
-    const LnsRun run = runLns(p, {{"order", order}, {"initial-orders", "1"}});
+    const LnsRun run = runLns(p, {{"order", order}, {"initial_orders", "1"}});
     expectValid(p, run);
     EXPECT_GT(run.result.stats.repairIterations, 0);
   }
@@ -288,7 +288,7 @@ TEST(SolversSippLns, RepairsEightyDiscsOnTheSparseRoadmap) {
   Problem p = loadRoadmapProblem(benchmarkData("ccbs/Instances/roadmaps/sparse/map.xml"),
                                  benchmarkData("ccbs/Instances/roadmaps/sparse/3_task.xml"), 80);
   for (Agent& a : p.agents) a.radius = kDisc;
-  const LnsRun run = runLns(p, {{"initial-orders", "1"}, {"iterations", "1"}}, 120);
+  const LnsRun run = runLns(p, {{"initial_orders", "1"}, {"iterations", "1"}}, 120);
   expectValid(p, run);
   EXPECT_GT(run.result.stats.repairIterations, 0);
 }
@@ -362,9 +362,9 @@ TEST(SolversSippLns, BadParametersAreRefused) {
   registerBuiltinSolvers();
   for (const auto& [key, value] :
        Params{{"order", "fastest"}, {"seed", "-1"}, {"seed", "1.5"}, {"neighborhood", "1"},
-              {"neighborhood", "x"}, {"neighborhood-kind", "nearest"}, {"iterations", "-3"},
-              {"iterations", "2.5"}, {"initial-orders", "-1"}, {"initial-share", "1.5"},
-              {"initial-share", "nan"}}) {
+              {"neighborhood", "x"}, {"neighborhood_kind", "nearest"}, {"iterations", "-3"},
+              {"iterations", "2.5"}, {"initial_orders", "-1"}, {"initial_share", "1.5"},
+              {"initial_share", "nan"}}) {
     auto s = makeSolver("sipp-lns");
     EXPECT_THROW(s->setParam(key, value), std::invalid_argument) << key << "=" << value;
   }
@@ -423,8 +423,8 @@ TEST(SolversSippLns, ListedAndSolvedByTheToolWithProgress) {
   const auto quiet = mapf::testing::runTool("solve " + grid, "sipplns_quiet");
   EXPECT_EQ(quiet.exitCode, 0) << quiet.err;
   EXPECT_EQ(quiet.err, "");
-  for (const std::string bad : {"--param neighborhood=1", "--param neighborhood-kind=x",
-                                "--param iterations=-1", "--param initial-share=2"}) {
+  for (const std::string bad : {"--param neighborhood=1", "--param neighborhood_kind=x",
+                                "--param iterations=-1", "--param initial_share=2"}) {
     const auto r = mapf::testing::runTool("solve " + grid + " " + bad, "sipplns_bad");
     EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.out << r.err;
     EXPECT_NE(r.err.find("parameter"), std::string::npos) << bad << ": " << r.err;

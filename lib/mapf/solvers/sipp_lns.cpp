@@ -502,16 +502,16 @@ class SippLnsSolver : public Solver {
                  "seed of the restarts' orders, the neighbourhoods and the replanning orders");
     declareParam("neighborhood", "8", ParamDomain::integer(2, 1e6),
                  "agents replanned per iteration");
-    declareParam("neighborhood-kind", "adaptive",
+    declareParam("neighborhood_kind", "adaptive",
                  ParamDomain::oneOf({"adaptive", "agent", "random", "map"}),
                  "how neighbourhoods are chosen: around the most delayed agent, at random, "
                  "around a random vertex, or adaptive (weights by recent improvements)");
     declareParam("iterations", "0", ParamDomain::integer(0, 9007199254740992.0),
                  "at most this many improvement iterations (0: until the time limit)");
-    declareParam("initial-orders", "0", ParamDomain::integer(0, 9007199254740992.0),
+    declareParam("initial_orders", "0", ParamDomain::integer(0, 9007199254740992.0),
                  "at most this many priority orders for the first plan before the repair (0: "
-                 "no bound but initial-share)");
-    declareParam("initial-share", "0.25", ParamDomain::real(0, 1),
+                 "no bound but initial_share)");
+    declareParam("initial_share", "0.25", ParamDomain::real(0, 1),
                  "share of the time limit the first plan's orders may take before the repair");
   }
   std::string name() const override { return "sipp-lns"; }
@@ -529,11 +529,11 @@ class SippLnsSolver : public Solver {
     o.initial.seed = o.seed;
     o.initial.restarts = true;
     o.initial.agentDistances = true;
-    o.initial.maxOrders = static_cast<long long>(doubleParam("initial-orders"));
-    o.kind = param("neighborhood-kind");
+    o.initial.maxOrders = static_cast<long long>(doubleParam("initial_orders"));
+    o.kind = param("neighborhood_kind");
     o.neighborhood = static_cast<int>(doubleParam("neighborhood"));
     o.iterations = static_cast<long long>(doubleParam("iterations"));
-    const double share = doubleParam("initial-share");
+    const double share = doubleParam("initial_share");
     o.initial.orderSeconds = deadline.elapsedSeconds() + share * deadline.remainingSeconds();
     if (std::isnan(o.initial.orderSeconds)) o.initial.orderSeconds = kInf;  // (0 x inf)
     if (std::string why = sippPpRefusal(problem, "sipp-lns"); !why.empty())

@@ -5,7 +5,7 @@
 // the other agents, for discs of any radius and speed, point agents and shapes, 2D and 3D.
 //
 // 1. First plan: sipp-pp's priority orders (parameter order, then its restarts) for at most a
-//    share of the time (parameter initial-share) or a number of orders (initial-orders).
+//    share of the time (parameter initial_share) or a number of orders (initial_orders).
 // 2. Repair, when no order succeeded within that: MAPF-LNS2 in continuous time. The agents
 //    the last order did not plan are planned against the reservations of those planned so
 //    far, by SIPP or, when it finds no path, by soft SIPP (soft_sipp.hpp: the fewest
@@ -20,7 +20,7 @@
 //    `neighborhood` agents is removed and replanned by SIPP in a random order against the
 //    reservations of all the others; the new paths are kept when the sum of costs drops,
 //    otherwise the old ones are restored. It stops early when the sum of costs reaches the
-//    sum of the single-agent shortest times (no plan costs less). Neighbourhoods (parameter neighborhood-kind):
+//    sum of the single-agent shortest times (no plan costs less). Neighbourhoods (parameter neighborhood_kind):
 //    agent: the agent with the largest delay over its single-agent shortest time (not
 //    chosen since the last improvement) and agents whose paths visit the vertices of its
 //    current or its shortest path; random: agents drawn at random; map: the agents whose
@@ -29,7 +29,7 @@
 // Every accepted plan is collision-free (each replanned agent avoids all the others'
 // reservations, its rest at the target included), so the best plan is always the current
 // one. Randomness from parameter seed: with a bound on iterations and time to spare, a
-// seed gives one plan (when the first order fails, with a bound on initial-orders too).
+// seed gives one plan (when the first order fails, with a bound on initial_orders too).
 // Status: solved when a plan was found (not proven optimal), timeout when none, infeasible
 // only when proven (as sipp-pp). Rules as sipp-pp.
 #include <mapf/solvers/solver.hpp>
