@@ -28,8 +28,8 @@
 #   --solver NAME   the mapf solver (default sipp-pp); with the anytime sipp-lns each mapf
 #                   row notes its first plan's soc / lower bound and its iterations
 #   --param K=V     a mapf solver parameter (repeatable), e.g. --param order=longest-first,
-#                   or --param w=1.1 for a bounded-suboptimal ccbs (its rows note the solver's
-#                   proven lower bound, stats-json lower_bound, and soc / that bound)
+#                   or --param w=1.1 for a bounded-suboptimal ccbs (a solver with a proven
+#                   lower bound, ccbs: its rows note it, stats-json lower_bound, and soc / it)
 #   --focal W       Continuous-CBS's focal_weight (default 1: optimal CCBS)
 #   --repeat R      run each task R times, mapf and the peers in turn (A B A B ..., the order
 #                   reversed every other round); rows per run and the medians (default 1)
@@ -217,7 +217,7 @@ def mapf_result(out, err, code):
     if "initial_soc" in js and soc is not None:  # an anytime solver (sipp-lns)
         note = f"first plan soc {js['initial_soc']:.2f} at {js.get('initial_runtime_s', 0):.2f} s, " \
                f"{js.get('iterations', 0)} iterations"
-    elif js.get("lower_bound") and soc is not None:  # a bounded-suboptimal solver (ccbs w > 1)
+    elif js.get("lower_bound") and soc is not None:  # a solver's proven bound (ccbs, any w)
         note = f"solver lower bound {js['lower_bound']:.2f}, soc / it {soc / js['lower_bound']:.4f}"
     return status, soc, js.get("runtime_s"), note
 
