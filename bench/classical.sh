@@ -8,6 +8,8 @@
 # Environment: MAPF_BIN (default build/mapf), MAPF_DATA (the data folder, see bench/data-dir.sh;
 # DATA, if set, is taken as MAPF_DATA), OUT (result folder, default bench-classical-SOLVER),
 # JOBS (default 1), MAX_AGENTS (optional), MAPS (the map names, default the six above),
+# SCENS (the random scenarios' numbers, default "1 2 3 4 5"; e.g. "6 7 8 9 10" to report on
+# scenarios that were not tuned on),
 # CBSH2RTC_BIN: path to a CBSH2-RTC binary built elsewhere; when set, the same instances are
 # also run with it (by its own command line, CPU-time limit) and its solved counts printed.
 set -euo pipefail
@@ -22,9 +24,10 @@ DATA=$MAPF_DATA
 OUT=${OUT:-bench-classical-$SOLVER}
 JOBS=${JOBS:-1}
 MAPS=${MAPS:-"random-32-32-20 room-32-32-4 maze-32-32-2 den312d warehouse-10-20-10-2-1 empty-32-32"}
+SCENS=${SCENS:-"1 2 3 4 5"}
 for m in $MAPS; do
   mapf_data_require "movingai/maps/$m.map"
-  for i in 1 2 3 4 5; do mapf_data_require "movingai/scen-random/$m-random-$i.scen"; done
+  for i in $SCENS; do mapf_data_require "movingai/scen-random/$m-random-$i.scen"; done
 done
 mkdir -p "$OUT"
 params=()
@@ -34,7 +37,7 @@ extra=()
 csvs=()
 for m in $MAPS; do
   scens=()
-  for i in 1 2 3 4 5; do scens+=("$DATA/movingai/scen-random/$m-random-$i.scen"); done
+  for i in $SCENS; do scens+=("$DATA/movingai/scen-random/$m-random-$i.scen"); done
   "$MAPF_BIN" bench --map "$DATA/movingai/maps/$m.map" --scen "${scens[@]}" --solver "$SOLVER" \
     --time-limit "$LIMIT" --jobs "$JOBS" --out "$OUT/$m.csv" --force "${params[@]}" "${extra[@]}" \
     > /dev/null
@@ -53,7 +56,7 @@ if [[ -n "${CBSH2RTC_BIN:-}" ]]; then
   tmp=$(mktemp -d)
   for m in $MAPS; do
     solved=0; lo=""; hi=0
-    for i in 1 2 3 4 5; do
+    for i in $SCENS; do
       scen="$DATA/movingai/scen-random/$m-random-$i.scen"
       total=$(( $(wc -l < "$scen") - 1 ))
       best=0

@@ -3,8 +3,10 @@
 # tasks per agent count, 30 s each, agents of radius sqrt(2)/4; the first N agents of each
 # task file).
 #
-# Usage: bench/continuous.sh [--tasks N] [--time SEC] [--family NAME]... [--agents A,B,...]
+# Usage: bench/continuous.sh [--tasks N | --task-range A-B] [--time SEC] [--family NAME]...
+#                            [--agents A,B,...]
 #   --tasks N      tasks per agent count (default 25, the protocol; fewer = a quick sample)
+#   --task-range A-B  tasks A to B instead (e.g. 1-5 to develop on, 6-15 to report on)
 #   --time SEC     time limit per run (default 30)
 #   --family NAME  one of: empty-k3 den520d-k3 den520d-k4 den520d-k5 warehouse-k3 sparse
 #                  dense super-dense (repeatable; default: all but super-dense)
@@ -39,10 +41,16 @@ import json, math, os, re, subprocess, sys, tempfile, time, zipfile
 mapf_bin, data = sys.argv[1], sys.argv[2]
 args = sys.argv[3:]
 tasks, limit, families, agents_override = 25, 30.0, [], None
+first_task = 1
 i = 0
 while i < len(args):
     a = args[i]
     if a == "--tasks": tasks = int(args[i + 1]); i += 2
+    elif a == "--task-range":
+        lo, _, hi = args[i + 1].partition("-")
+        if not (lo.isdigit() and hi.isdigit() and 1 <= int(lo) <= int(hi)):
+            sys.exit("bench/continuous.sh: --task-range needs A-B with 1 <= A <= B, got " + args[i + 1])
+        first_task, tasks = int(lo), int(hi) - int(lo) + 1; i += 2
     elif a == "--time": limit = float(args[i + 1]); i += 2
     elif a == "--family": families.append(args[i + 1]); i += 2
     elif a == "--agents": agents_override = [int(x) for x in args[i + 1].split(",")]; i += 2
@@ -160,7 +168,7 @@ def run_upstream(mp, task, cfg):
 def mean(xs):
     return sum(xs) / len(xs) if xs else float("nan")
 
-print(f"# time limit {limit:g} s, {tasks} tasks per agent count, radius {RADIUS}"
+print(f"# time limit {limit:g} s, tasks {first_task} to {first_task + tasks - 1} per agent count, radius {RADIUS}"
       + (f", Continuous-CBS: {ccbs_bin}" if ccbs_bin else ""))
 header = "family        agents  mapf_solved  mapf_mean_s"
 if ccbs_bin:
@@ -175,7 +183,7 @@ for fam in families:
     write_config(cfg, k)
     for n in agents_override or counts:
         rows = []
-        for t in range(1, tasks + 1):
+        for t in range(first_task, first_task + tasks):
             src = os.path.join(fdir, taskname(t))
             if not os.path.exists(src):
                 continue
