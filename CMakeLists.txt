@@ -160,6 +160,10 @@ endif()
 if(MAPF_BUILD_TESTS)
   add_test(NAME FetchData.FileMirrorOfTheBundledSample
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/fetch_data_test.sh ${CMAKE_SOURCE_DIR})
+  # bench/README-bench.md's GNU parallel recipe: two shards of a sweep, merged.
+  add_test(NAME Bench.GnuParallelShardsMergeIntoTheWholeSweep
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/bench_parallel_shards_test.sh $<TARGET_FILE:mapf>
+                   ${CMAKE_SOURCE_DIR})
 endif()
 
 

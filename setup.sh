@@ -6,7 +6,7 @@ cd "$(dirname "$0")"
 
 packages=(build-essential cmake pkg-config libgtest-dev libtinyxml2-dev
           libompl-dev libfcl-dev libccd-dev libeigen3-dev libcgal-dev
-          libyaml-cpp-dev curl python3 python3-dev python3-pybind11 python3-numpy python3-pytest)
+          libyaml-cpp-dev curl parallel python3 python3-dev python3-pybind11 python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
