@@ -257,19 +257,27 @@ def aasipp_files(n, tasks):
         '  </options>\n</root>\n')  # logpath and logfilename must be there (empty)
     return task, config
 
+def peer_numbers(out):
+    """The Flowtime and Runtime both peers print (None where absent)."""
+    numbers = []
+    for name in ("Flowtime", "Runtime"):
+        m = re.search(name + r":\s*([0-9.eE+-]+)", out)
+        numbers.append(float(m.group(1)) if m else None)
+    return numbers
+
+KILLED = (137, -9)  # the exit status of a peer killed past its time limit
+
 def aasipp_result(out, err, code):
     solved = re.search(r"Task solved:\s*(\d)", out)
-    flow = re.search(r"Flowtime:\s*([0-9.eE+-]+)", out)
-    runtime = re.search(r"Runtime:\s*([0-9.eE+-]+)", out)
-    runtime = float(runtime.group(1)) if runtime else None
-    if code in (137, -9):
+    flow, runtime = peer_numbers(out)
+    if code in KILLED:
         return "timeout", None, None, ""
     if not solved:
         return "error", None, None, (out.strip() + err.strip())[-160:]
     if solved.group(1) != "1":
         reached = re.search(r"Agents solved:\s*(\d+)", out)
         return "failed", None, runtime, f"agents solved {reached.group(1) if reached else '?'}"
-    return "solved", float(flow.group(1)), runtime, ""
+    return "solved", flow, runtime, ""
 
 def ccbs_config():
     # Optimal CCBS (focal_weight 1) or focal search on the high level (focal_weight > 1),
@@ -295,16 +303,14 @@ def ccbs_grid_files(n, tasks):
 
 def ccbs_result(out, err, code):
     found = re.search(r"Soulution found:\s*(\w+)", out)  # sic: the program's spelling
-    flow = re.search(r"Flowtime:\s*([0-9.eE+-]+)", out)
-    runtime = re.search(r"Runtime:\s*([0-9.eE+-]+)", out)
-    runtime = float(runtime.group(1)) if runtime else None
-    if code in (137, -9):
+    flow, runtime = peer_numbers(out)
+    if code in KILLED:
         return "timeout", None, None, ""
     if not found:
         return "error", None, None, (out.strip() + err.strip())[-160:]
     if found.group(1) != "true":
         return "timeout", None, runtime, ""  # CCBS stops unsolved only at its time limit
-    return "solved", float(flow.group(1)), runtime, ""
+    return "solved", flow, runtime, ""
 
 # ---- --check: mapf's validator on a peer's plan (its log file) ----
 

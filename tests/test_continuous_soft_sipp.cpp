@@ -11,6 +11,7 @@
 #include <set>
 #include <vector>
 
+#include "fleet_problems.hpp"
 #include "io_test_util.hpp"
 #include <mapf/continuous/agent_graph.hpp>
 #include <mapf/continuous/conflicts.hpp>
@@ -25,6 +26,7 @@
 #include <mapf/validate/continuous_validator.hpp>
 
 using namespace mapf;
+using mapf::testing::roadmap;
 
 namespace {
 
@@ -55,16 +57,6 @@ void expectWellFormed(const Problem& p, const Agent& ag, const TimedPath& path) 
   }
 }
 
-Problem roadmap(const std::vector<Point>& points, const std::vector<std::pair<int, int>>& edges,
-                std::vector<Agent> agents) {
-  auto g = std::make_shared<Graph>(2);
-  for (const Point& q : points) g->addVertex(q);
-  for (auto [a, b] : edges) {
-    g->addEdge(a, b);
-    g->addEdge(b, a);
-  }
-  return makeGraphProblem(g, std::move(agents));
-}
 
 }  // namespace
 

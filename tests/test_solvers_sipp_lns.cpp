@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "fleet_problems.hpp"
 #include "continuous_plan_check.hpp"
 #include "io_test_util.hpp"
 #include "tool_runner.hpp"
@@ -34,6 +35,8 @@
 #include <mapf/solvers/solver.hpp>
 
 using namespace mapf;
+using mapf::testing::movingAi;
+using mapf::testing::roadmap;
 using mapf::testing::benchmarkData;
 
 namespace {
@@ -99,23 +102,7 @@ void expectValid(const Problem& p, const LnsRun& run) {
 }
 
 
-Problem movingAi(const std::string& map, const std::string& scen, int agents, int k, double r) {
-  Problem p = loadGridProblem(benchmarkData("movingai/maps/" + map),
-                              benchmarkData("movingai/scen-random/" + scen), agents, k);
-  for (Agent& a : p.agents) a.radius = r;
-  return p;
-}
 
-Problem roadmap(const std::vector<Point>& points, const std::vector<std::pair<int, int>>& edges,
-                std::vector<Agent> agents) {
-  auto g = std::make_shared<Graph>(2);
-  for (const Point& q : points) g->addVertex(q);
-  for (auto [a, b] : edges) {
-    g->addEdge(a, b);
-    g->addEdge(b, a);
-  }
-  return makeGraphProblem(g, std::move(agents));
-}
 
 const double kDisc = std::sqrt(2.0) / 4;
 
