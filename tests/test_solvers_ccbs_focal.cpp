@@ -81,14 +81,15 @@ bool expectBoundedForAll(const Problem& p, std::vector<double> ws = {1.05, 1.5, 
   const SolveResult opt = optimalRun(p);
   EXPECT_TRUE(opt.status == SolveStatus::Solved || opt.status == SolveStatus::Infeasible)
       << statusName(opt.status) << ": " << opt.message;
-  for (double w : ws) {
-    SCOPED_TRACE("w = " + std::to_string(w));
-    const SolveResult r = runCcbs(p, std::to_string(w));
-    if (opt.status == SolveStatus::Solved)
-      expectBounded(p, w, opt, r);
-    else
-      EXPECT_EQ(r.status, opt.status) << r.message;
-  }
+  for (double w : ws)
+    for (const char* root : {"on", "off"}) {
+      SCOPED_TRACE("w = " + std::to_string(w) + ", prioritized_root=" + root);
+      const SolveResult r = runCcbs(p, std::to_string(w), {{"prioritized_root", root}});
+      if (opt.status == SolveStatus::Solved)
+        expectBounded(p, w, opt, r);
+      else
+        EXPECT_EQ(r.status, opt.status) << r.message;
+    }
   return opt.status == SolveStatus::Solved;
 }
 
@@ -189,6 +190,29 @@ TEST(SolversCcbsFocal, ABoundAboveOneExpandsFewerNodes) {
   expectBounded(p, 1.5, opt, focal);
   EXPECT_GT(opt.stats.expanded, 30);
   EXPECT_LT(focal.stats.expanded * 5, opt.stats.expanded);
+}
+
+TEST(SolversCcbsFocal, APrioritizedPlanWithinTheBoundIsTheAnswer) {
+  // 29 discs on random-32-32-10: prioritized planning's plan costs less than 1.5 times the
+  // agents' shortest times, so the search returns it without expanding a node, with that sum
+  // as its bound; ECBS's root (prioritized_root=off) has conflicts to split.
+  const Problem p = denseGrid(29, 8);
+  const SolveResult opt = runCcbs(p, "");
+  const SolveResult whole = runCcbs(p, "1.5"), ecbs = runCcbs(p, "1.5", {{"prioritized_root", "off"}});
+  expectBounded(p, 1.5, opt, whole);
+  expectBounded(p, 1.5, opt, ecbs);
+  EXPECT_EQ(whole.stats.expanded, 0);
+  EXPECT_GT(ecbs.stats.expanded, 0);
+  double shortest = 0;  // each agent alone
+  for (const Agent& a : p.agents) {
+    Problem alone = p;
+    alone.agents = {a};
+    const SolveResult r = runCcbs(alone, "");
+    ASSERT_EQ(r.status, SolveStatus::Solved);
+    shortest += r.costs.soc;
+  }
+  EXPECT_NEAR(whole.stats.lowerBound, shortest, kEps);
+  EXPECT_LT(whole.stats.lowerBound, opt.costs.soc);
 }
 
 TEST(SolversCcbsFocal, OptimalOnlyWhenWIsOne) {

@@ -19,6 +19,7 @@
 #include <mapf/continuous/sipp.hpp>
 #include <mapf/model/point_agents.hpp>
 #include <mapf/search/focal_list.hpp>
+#include <mapf/solvers/ccbs_prioritized_root.hpp>
 
 namespace mapf {
 
@@ -80,6 +81,7 @@ struct CcbsOptions {
   bool linger = false;
   double precision = 0;
   double w = 1;  // suboptimality bound; > 1: the focal search (ccbs.hpp)
+  bool prioritizedRoot = true;  // focal search: the root by prioritized planning
 };
 
 // A conflict of a node with its split and, once classified, both children's replans.
@@ -147,6 +149,12 @@ class CcbsSearch {
     return c;
   }
   void gatherPaths(int id, std::vector<const TimedPath*>& paths, std::vector<double>& costs) const;
+  // res: the plan of `paths`, solved, with the proven lower bound.
+  void solved(const std::vector<const TimedPath*>& paths, double lowerBound, SolveResult& res);
+  // Focal search: whether prioritized planning's root is a plan within the bound as it is
+  // (ccbs_prioritized_root.hpp); Plan: res holds it.
+  enum class Whole { Plan, NotAPlan, Timeout };
+  Whole wholePrioritizedPlan(const std::vector<PrioritizedRootPath>& pp, SolveResult& res);
   // Focal search: each agent's low-level lower bound in node id (a bypass keeps the bound of
   // the path it replaced: its own is for a child's constraints).
   std::vector<double> gatherLowerBounds(int id) const;
@@ -208,6 +216,41 @@ class CcbsSearch {
   SolveStats stats_;
   bool timedOut_ = false;
 };
+
+void CcbsSearch::solved(const std::vector<const TimedPath*>& paths, double lowerBound,
+                        SolveResult& res) {
+  res.status = SolveStatus::Solved;
+  stats_.lowerBound = lowerBound;
+  res.plan.paths.clear();
+  for (int a = 0; a < n_; ++a) res.plan.paths.push_back(*paths[a]);
+  std::vector<VertexId> goals;
+  for (const Agent& a : problem_.agents) goals.push_back(a.goal);
+  res.costs = timedCosts(res.plan, problem_.g(), goals);
+  res.stats = stats_;
+}
+
+CcbsSearch::Whole CcbsSearch::wholePrioritizedPlan(const std::vector<PrioritizedRootPath>& pp,
+                                                   SolveResult& res) {
+  std::vector<double> costs(n_), bounds(n_);
+  for (int a = 0; a < n_; ++a) {
+    if (!pp[a].found) return Whole::NotAPlan;
+    costs[a] = pp[a].cost;
+    bounds[a] = pp[a].lowerBound;
+  }
+  const double lb = planCost(bounds);
+  if (planCost(costs) > opt_.w * lb) return Whole::NotAPlan;
+  // The search's own conflict detection decides, as for every node.
+  std::vector<const TimedPath*> paths(n_);
+  for (int a = 0; a < n_; ++a) paths[a] = &pp[a].path;
+  for (int a = 0; a < n_; ++a) {
+    if (deadline_.expired()) return Whole::Timeout;
+    for (int b = a + 1; b < n_; ++b)
+      if (firstConflict(a, *paths[a], b, *paths[b], problem_.g(), detection()))
+        return Whole::NotAPlan;
+  }
+  solved(paths, lb, res);
+  return Whole::Plan;
+}
 
 void CcbsSearch::gatherPaths(int id, std::vector<const TimedPath*>& paths,
                              std::vector<double>& costs) const {
@@ -679,13 +722,36 @@ SolveResult CcbsSearch::run() {
         return res;
       }
     }
-  // Root: independent shortest paths (focal search: each avoiding the paths before it, as
-  // ECBS's root does).
+  // Root: independent shortest paths. Focal search: prioritized planning's paths where they
+  // stay within the bound (ccbs_prioritized_root.hpp), then the other agents each avoiding
+  // the paths planned before it, as ECBS's root does.
   rootPaths_.resize(n_);
   rootCosts_.resize(n_);
   rootLowerBounds_.resize(n_);
-  if (focal()) avoid_ = std::make_unique<ConflictAvoidance>(g, detection(), n_);
+  std::vector<PrioritizedRootPath> prioritized;
+  if (focal()) {
+    avoid_ = std::make_unique<ConflictAvoidance>(g, detection(), n_);
+    if (opt_.prioritizedRoot) {
+      if (!prioritizedRoot(problem_, opt_.w, deadline_, prioritized, stats_)) return timeout();
+      switch (wholePrioritizedPlan(prioritized, res)) {
+        case Whole::Plan:
+          return res;
+        case Whole::Timeout:
+          return timeout();
+        case Whole::NotAPlan:
+          break;
+      }
+    }
+    for (int a = 0; a < static_cast<int>(prioritized.size()); ++a) {
+      if (!prioritized[a].withinBound) continue;
+      rootPaths_[a] = std::move(prioritized[a].path);
+      rootCosts_[a] = prioritized[a].cost;
+      rootLowerBounds_[a] = prioritized[a].lowerBound;
+      avoid_->setPath(a, &rootPaths_[a]);
+    }
+  }
   for (int a = 0; a < n_; ++a) {
+    if (!prioritized.empty() && prioritized[a].withinBound) continue;
     SippResult r = lowLevel(a, {});
     if (timedOut_) return timeout();
     if (r.status != SippResult::Status::Found) {
@@ -731,14 +797,8 @@ SolveResult CcbsSearch::run() {
       for (int a = 0; a < n_; ++a) avoid_->setPath(a, paths[a]);
     }
     if (nodes_[id].conflicts.empty()) {
-      res.status = SolveStatus::Solved;
       // The least lower bound of OPEN (w = 1: this node's, which is its cost).
-      stats_.lowerBound = focal() ? focalOpen_.lowerBound() : nodes_[id].lb;
-      for (int a = 0; a < n_; ++a) res.plan.paths.push_back(*paths[a]);
-      std::vector<VertexId> goals;
-      for (const Agent& a : problem_.agents) goals.push_back(a.goal);
-      res.costs = timedCosts(res.plan, g, goals);
-      res.stats = stats_;
+      solved(paths, focal() ? focalOpen_.lowerBound() : nodes_[id].lb, res);
       return res;
     }
     if ((opt_.cardinal || (opt_.heuristic && !makespan())) && !nodes_[id].classified) {
@@ -871,6 +931,11 @@ class CcbsSolver : public Solver {
     declareParam("w", "1", ParamDomain::real(1, std::numeric_limits<double>::infinity()),
                  "suboptimality bound: w > 1 runs the focal search (ECBS-style, both levels), "
                  "whose plan costs at most w times the optimum; 1: optimal");
+    declareParam("prioritized_root", "on", ParamDomain::onOff(),
+                 "w > 1: the root's paths by prioritized planning (sipp-pp's exact "
+                 "reservations, shortest first), each kept when it costs at most w times its "
+                 "agent's shortest time; off: ECBS's root (each agent's focal path avoiding "
+                 "the ones before it)");
   }
   std::string name() const override { return "ccbs"; }
   std::string description() const override {
@@ -927,6 +992,7 @@ class CcbsSolver : public Solver {
     o.linger = boolParam("linger");
     o.precision = doubleParam("precision");
     o.w = doubleParam("w");
+    o.prioritizedRoot = boolParam("prioritized_root");
     const auto t0 = std::chrono::steady_clock::now();
     res = keep(std::make_unique<CcbsSearch>(problem, o, deadline)).run();
     res.stats.runtimeSeconds =

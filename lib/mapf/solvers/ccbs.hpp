@@ -56,8 +56,11 @@
 //   CLEANUP), so that the bound rises while FOCAL's nodes keep their conflicts.
 // - Low level: SIPP's focal variant (continuous/sipp.hpp) with the same w, avoiding the other
 //   agents' current paths of the node (continuous/conflict_avoidance.hpp); the child's path
-//   and its lower bound are kept per node. The root plans the agents in turn, each avoiding
-//   the paths before it.
+//   and its lower bound are kept per node.
+// - Root (parameter prioritized_root, on): prioritized planning's paths, each kept when it
+//   costs at most w times its agent's shortest time (ccbs_prioritized_root.hpp); the agents
+//   left out (and all of them with prioritized_root=off, ECBS's root) are planned in turn by
+//   the focal low level, each avoiding the paths planned before it.
 // With w = 1 none of this runs: the search is the optimal one above.
 #include <mapf/solvers/solver.hpp>
 

@@ -82,6 +82,8 @@ class SippPpSearch {
   SoftSippResult planAgentSoft(int agent);
   /// The agent's shortest path ignoring every other agent (computed once).
   const TimedPath& alonePath(int agent);
+  /// The first priority order (the options' order; shortest-first by default).
+  std::vector<int> initialOrder();
   /// The agent's single-agent shortest time.
   double alone(int agent) const { return alone_[agent]; }
   const ReservationTable& table() const { return *table_; }
@@ -111,7 +113,6 @@ class SippPpSearch {
   bool buildGraphs(std::string& infeasible);
   std::string overlapsAtEnds() const;
   bool overlapAt(int a, VertexId pa, int b, VertexId pb) const;
-  std::vector<int> initialOrder();
   // The next order after one failed at `failed`: a random one, with the agents that failed so
   // far first (the most recent first).
   std::vector<int> restartOrder(int failed, std::mt19937_64& rng);
