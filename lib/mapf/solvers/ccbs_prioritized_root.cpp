@@ -6,36 +6,69 @@
 
 namespace mapf {
 
-bool prioritizedRoot(const Problem& problem, double w, const Deadline& deadline,
-                     std::vector<PrioritizedRootPath>& root, SolveStats& stats) {
-  const int n = problem.numAgents();
-  root.assign(n, {});
-  SippPpOptions options;
-  options.restarts = false;
-  SippPpSearch pp(problem, options, deadline);
-  std::string why;
-  // Not ready but in time: ccbs's own checks decide (it found the problem feasible so far).
-  if (pp.prepare(why) != SippPpSearch::Prepared::Ready) return !deadline.expired();
-  const std::vector<int> order = pp.initialOrder();
+namespace {
+
+// At most this many priority orders, none started once this share of the time limit is gone:
+// the root is a head start for the search, not a search of orders.
+constexpr int kMaxOrders = 4;
+constexpr double kOrderShare = 0.25;
+
+// One pass over `order`, going on past the agents that find no path; false on timeout.
+bool planPass(SippPpSearch& pp, const std::vector<int>& order, double w, const Deadline& deadline,
+              std::vector<PrioritizedRootPath>& root, std::vector<int>& failed) {
+  root.assign(order.size(), {});
+  failed.clear();
   pp.clearReservations(order);
-  bool inTime = true;
   for (int a : order) {
-    if (deadline.expired()) {
-      inTime = false;
-      break;
-    }
+    if (deadline.expired()) return false;
     SippResult r = pp.planAgent(a);
-    if (r.status == SippResult::Status::Timeout) {
-      inTime = false;
-      break;
+    if (r.status == SippResult::Status::Timeout) return false;
+    if (r.status != SippResult::Status::Found) {
+      failed.push_back(a);
+      continue;
     }
-    if (r.status != SippResult::Status::Found) continue;
     pp.reserve(a, r.path);
     root[a].found = true;
     root[a].withinBound = r.cost <= w * pp.alone(a);
     root[a].cost = r.cost;
     root[a].lowerBound = pp.alone(a);
     root[a].path = std::move(r.path);
+  }
+  return true;
+}
+
+}  // namespace
+
+bool prioritizedRoot(const Problem& problem, double w, const Deadline& deadline,
+                     std::vector<PrioritizedRootPath>& root, SolveStats& stats) {
+  const int n = problem.numAgents();
+  root.assign(n, {});
+  SippPpOptions options;
+  SippPpSearch pp(problem, options, deadline);
+  std::string why;
+  // Not ready but in time: ccbs's own checks decide (it found the problem feasible so far).
+  if (pp.prepare(why) != SippPpSearch::Prepared::Ready) return !deadline.expired();
+  const double limit = deadline.elapsedSeconds() + deadline.remainingSeconds();
+  std::vector<int> order = pp.initialOrder(), failed;
+  size_t fewestFailed = static_cast<size_t>(n) + 1;
+  bool inTime = true;
+  std::vector<PrioritizedRootPath> pass;
+  for (int k = 0; k < kMaxOrders; ++k) {
+    if (k > 0 && deadline.elapsedSeconds() > kOrderShare * limit) break;
+    if (!(inTime = planPass(pp, order, w, deadline, pass, failed))) break;
+    if (failed.size() < fewestFailed) {
+      fewestFailed = failed.size();
+      root.swap(pass);
+    }
+    if (failed.empty()) break;
+    // The next order: the agents that failed first (as sipp-pp's restarts), then the others
+    // in this order.
+    std::vector<char> first(n, 0);
+    for (int a : failed) first[a] = 1;
+    std::vector<int> next = failed;
+    for (int a : order)
+      if (!first[a]) next.push_back(a);
+    order.swap(next);
   }
   stats.lowLevelSearches += pp.stats().lowLevelSearches;
   stats.lowLevelExpanded += pp.stats().lowLevelExpanded;

@@ -1,7 +1,9 @@
 #pragma once
 // The root of ccbs's focal search (w > 1) by prioritized planning: the agents, shortest
 // first, are planned by SIPP against the exact reservations of the ones before them (the
-// search of sipp-pp, sipp_pp_search.hpp). ccbs uses these paths in two ways:
+// search of sipp-pp, sipp_pp_search.hpp); an agent that finds no path is skipped, and the
+// next order puts the skipped agents first (up to 4 orders, within a quarter of the time
+// limit; the order with the fewest skipped is kept). ccbs uses these paths in two ways:
 // - When every agent found one, the plan is conflict-free and its cost is at most w times
 //   the sum (makespan: the largest) of the agents' single-agent shortest times, it is a plan
 //   within w of the optimum: ccbs returns it as it is.
