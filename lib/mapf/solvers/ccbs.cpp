@@ -248,6 +248,7 @@ CcbsSearch::Whole CcbsSearch::wholePrioritizedPlan(const std::vector<Prioritized
       if (firstConflict(a, *paths[a], b, *paths[b], problem_.g(), detection()))
         return Whole::NotAPlan;
   }
+  ++stats_.generated;  // the root, which is the answer
   solved(paths, lb, res);
   return Whole::Plan;
 }
@@ -933,9 +934,10 @@ class CcbsSolver : public Solver {
                  "whose plan costs at most w times the optimum; 1: optimal");
     declareParam("prioritized_root", "on", ParamDomain::onOff(),
                  "w > 1: the root's paths by prioritized planning (sipp-pp's exact "
-                 "reservations, shortest first), each kept when it costs at most w times its "
-                 "agent's shortest time; off: ECBS's root (each agent's focal path avoiding "
-                 "the ones before it)");
+                 "reservations, shortest first, up to 4 orders); a conflict-free plan costing "
+                 "at most w times the agents' shortest times is the answer, otherwise each "
+                 "path within w of its agent's shortest time is kept; off: ECBS's root (each "
+                 "agent's focal path avoiding the ones before it)");
   }
   std::string name() const override { return "ccbs"; }
   std::string description() const override {
