@@ -199,6 +199,29 @@ TEST(SolversCcbs, OptionsAgreeOnOptimum) {
   SolveResult nb = runCcbs(p, kEnough, {{"bypass", "off"}});
   expectValid(p, nb);
   EXPECT_NEAR(nb.costs.soc, ref, 1e-6);
+  // A grid: auto means the low level's tie-breaking by conflicts; off is the plain order.
+  SolveResult plain = runCcbs(p, kEnough, {{"conflict_avoidance", "off"}});
+  expectValid(p, plain);
+  EXPECT_NEAR(plain.costs.soc, ref, 1e-6);
+}
+
+TEST(SolversCcbs, ConflictAvoidanceFindsEqualCostPathsThatConflictLess) {
+  // 20 discs on empty-16-16 with 8 neighbours, where equal-cost paths abound: tie-breaking by
+  // conflicts leaves the search fewer conflicts to split (behaviour, not speed: the nodes it
+  // expands), at the same optimum.
+  Problem p = loadGridProblem(benchmarkData("movingai/maps/empty-16-16.map"),
+                              benchmarkData("movingai/scen-random/empty-16-16-random-1.scen"),
+                              20, 8);
+  for (Agent& a : p.agents) a.radius = std::sqrt(2.0) / 4;
+  const SolveResult on = runCcbs(p, kEnough, {{"conflict_avoidance", "on"}});
+  const SolveResult off = runCcbs(p, kEnough, {{"conflict_avoidance", "off"}});
+  const SolveResult automatic = runCcbs(p, kEnough);
+  expectValid(p, on);
+  expectValid(p, off);
+  expectValid(p, automatic);
+  EXPECT_NEAR(on.costs.soc, off.costs.soc, 1e-6);
+  EXPECT_LT(on.stats.expanded, off.stats.expanded);
+  EXPECT_EQ(automatic.stats.expanded, on.stats.expanded) << "a grid: auto is on";
 }
 
 TEST(SolversCcbs, OptionsAgreeOnOptimumOnARoadmap) {
@@ -228,6 +251,10 @@ TEST(SolversCcbs, OptionsAgreeOnOptimumOnARoadmap) {
     SolveResult w = runCcbs(p, kEnough, {{"swap", "on"}, {"linger", "on"}, {"disjoint_splitting", ds}});
     expectValid(p, w);
     EXPECT_NEAR(w.costs.soc, ref, 1e-6) << "swap, linger " << ds;
+    // A roadmap: auto is off; on must find the same optimum.
+    SolveResult ca = runCcbs(p, kEnough, {{"conflict_avoidance", "on"}, {"disjoint_splitting", ds}});
+    expectValid(p, ca);
+    EXPECT_NEAR(ca.costs.soc, ref, 1e-6) << "conflict_avoidance on " << ds;
   }
 }
 
@@ -344,6 +371,8 @@ TEST(SolversCcbs, RandomSmallInstancesAgreeAcrossOptions) {
         {{"full_delay", "off"}},
         {{"swap", "on"}, {"linger", "on"}},
         {{"linger", "on"}, {"full_delay", "off"}},
+        {{"conflict_avoidance", "off"}},
+        {{"conflict_avoidance", "on"}, {"cardinal", "off"}, {"bypass", "off"}},
     };
     double ref = -1;
     for (const auto& cfg : configs) {

@@ -184,9 +184,12 @@ TEST(SolversCcbsFocal, WOneIsTheOptimalSearchUnchanged) {
 }
 
 TEST(SolversCcbsFocal, ABoundAboveOneExpandsFewerNodes) {
-  // Behaviour, not speed: the high-level nodes each search expands.
+  // Behaviour, not speed: the high-level nodes each search expands, from ECBS's root (the
+  // prioritized one expands none here: the next test), against the optimal search with the
+  // low level's plain tie-breaking.
   const Problem p = denseGrid(29, 8);
-  const SolveResult opt = runCcbs(p, ""), focal = runCcbs(p, "1.5");
+  const SolveResult opt = runCcbs(p, "", {{"conflict_avoidance", "off"}});
+  const SolveResult focal = runCcbs(p, "1.5", {{"prioritized_root", "off"}});
   expectBounded(p, 1.5, opt, focal);
   EXPECT_GT(opt.stats.expanded, 30);
   EXPECT_LT(focal.stats.expanded * 5, opt.stats.expanded);

@@ -19,6 +19,9 @@ struct HeapCmp {
     // (when f is held flat by a bound on the arrival time, this heads for the goal instead
     // of sweeping every state that can still make it), then larger g.
     if (a.f != b.f) return a.f > b.f;
+    // (Fewer conflicts: the optimal search's tie-breaking by the other agents' paths; the
+    // count is 0 without them.)
+    if (a.conflicts != b.conflicts) return a.conflicts > b.conflicts;
     if (a.toGo != b.toGo) return a.toGo > b.toGo;
     return a.g < b.g;
   }
@@ -182,6 +185,9 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
 
   HeapCmp cmp;
   const bool useFocal = focal && focal->w > 1;
+  // w = 1 with the other agents' paths: the optimal search, its ties in f broken by fewest
+  // conflicts with them (the conflict avoidance table of CBS's low level).
+  const bool tieBreak = !useFocal && focal && focal->others;
   FocalList<HeapItem, FocalCmp> focalList(useFocal ? focal->w : 1);
 
   // Focal variant: the other agents that the step from `par` (waiting there until `dep`,
@@ -201,7 +207,7 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
   auto push = [&](int sid, VertexId v, int L, double g, int par, double dep) {
     State& st = states_[sid];
     if (st.g <= g) return;
-    const double f = std::max(completion(v, L, g), lb);
+    const double raw = completion(v, L, g), f = std::max(raw, lb);
     if (!(f < kInf)) return;  // a landmark ahead can no longer be met
     st.g = g;
     st.parent = par;
@@ -213,7 +219,15 @@ SippResult Sipp::search(VertexId start, VertexId goal, double speed, Dist&& dist
       focalList.push(f, f, {f, g, toGo, sid, st.conflicts});
       return;
     }
-    heap_.push_back({f, g, toGo, sid});
+    int key = 0;
+    if (tieBreak) {
+      st.conflicts = stepConflicts(sid, v, L, g, par, dep);
+      // On the plateau that the bound holds flat (and at its edge, where the goal is), the
+      // order stays the one above, heading for the goal: by conflicts it would sweep the
+      // whole plateau first.
+      if (raw > lb) key = st.conflicts;
+    }
+    heap_.push_back({f, g, toGo, sid, key});
     std::push_heap(heap_.begin(), heap_.end(), cmp);
   };
   auto stale = [&](const HeapItem& it) { return states_[it.state].closed || it.g > states_[it.state].g; };

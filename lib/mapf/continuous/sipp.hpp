@@ -102,7 +102,8 @@ struct SippResult {
   long long expanded = 0;
 };
 
-/// The focal variant's settings (see above): with w == 1 the search is the optimal one.
+/// The focal variant's settings (see above). With w == 1 the search is the optimal one; given
+/// the other agents' paths it then breaks ties in f by the fewest collisions with them.
 struct SippFocal {
   double w = 1;
   const ConflictAvoidance* others = nullptr;  // the other agents' current paths
@@ -117,7 +118,8 @@ class Sipp {
 
   /// Plans from `start` (at t = 0) to `goal` at `speed` under CCBS constraints; `distToGoal`
   /// from graph.distancesTo(goal).
-  /// `focal`: the focal variant (nullptr or w == 1: the optimal search).
+  /// `focal`: the focal variant (nullptr or w == 1: the optimal search, with w == 1 and
+  /// `others` breaking ties by conflicts).
   SippResult plan(VertexId start, VertexId goal, double speed,
                   const std::vector<double>& distToGoal, const AgentConstraints& constraints,
                   const Deadline& deadline, const SippFocal* focal = nullptr);

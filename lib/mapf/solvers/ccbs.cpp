@@ -82,6 +82,7 @@ struct CcbsOptions {
   double precision = 0;
   double w = 1;  // suboptimality bound; > 1: the focal search (ccbs.hpp)
   bool prioritizedRoot = true;  // focal search: the root by prioritized planning
+  bool conflictAvoidance = false;  // w = 1: the low level breaks ties by fewest conflicts
 };
 
 // A conflict of a node with its split and, once classified, both children's replans.
@@ -159,6 +160,9 @@ class CcbsSearch {
   // the path it replaced: its own is for a child's constraints).
   std::vector<double> gatherLowerBounds(int id) const;
   bool focal() const { return opt_.w > 1; }
+  // Whether the low level counts conflicts with the node's other paths (focal search, or
+  // the optimal search's tie-breaking).
+  bool avoiding() const { return focal() || opt_.conflictAvoidance; }
   // OPEN (w = 1: a priority queue by lb; w > 1: OPEN/FOCAL, see ccbs.hpp).
   void pushOpen(OpenItem item);
   bool popOpen(OpenItem& item);
@@ -371,7 +375,7 @@ SippResult CcbsSearch::lowLevel(int agent, const AgentConstraints& c) {
   const Agent& a = problem_.agents[agent];
   SippFocal focalSettings{opt_.w, avoid_.get(), agent};
   SippResult r = sipps_[graphOf_[agent]]->plan(a.start, a.goal, a.speed, dist_[agent], c, deadline_,
-                                               focal() ? &focalSettings : nullptr);
+                                               avoiding() ? &focalSettings : nullptr);
   ++stats_.lowLevelSearches;
   stats_.lowLevelExpanded += r.expanded;
   if (r.status == SippResult::Status::Timeout) timedOut_ = true;
@@ -730,8 +734,8 @@ SolveResult CcbsSearch::run() {
   rootCosts_.resize(n_);
   rootLowerBounds_.resize(n_);
   std::vector<PrioritizedRootPath> prioritized;
+  if (avoiding()) avoid_ = std::make_unique<ConflictAvoidance>(g, detection(), n_);
   if (focal()) {
-    avoid_ = std::make_unique<ConflictAvoidance>(g, detection(), n_);
     if (opt_.prioritizedRoot) {
       if (!prioritizedRoot(problem_, opt_.w, deadline_, prioritized, stats_)) return timeout();
       switch (wholePrioritizedPlan(prioritized, res)) {
@@ -793,10 +797,9 @@ SolveResult CcbsSearch::run() {
     const int id = top.id;
     if (top.lb < nodes_[id].lb) continue;  // a stale entry (the node was reinserted)
     gatherPaths(id, paths, costs);
-    if (focal()) {
-      curLowerBounds_ = gatherLowerBounds(id);
+    if (focal()) curLowerBounds_ = gatherLowerBounds(id);
+    if (avoid_)
       for (int a = 0; a < n_; ++a) avoid_->setPath(a, paths[a]);
-    }
     if (nodes_[id].conflicts.empty()) {
       // The least lower bound of OPEN (w = 1: this node's, which is its cost).
       solved(paths, focal() ? focalOpen_.lowerBound() : nodes_[id].lb, res);
@@ -903,6 +906,24 @@ SolveResult CcbsSearch::run() {
   return res;
 }
 
+// A graph whose edges have at most this many distinct lengths is a lattice (a 2^k grid has
+// 1 to 5): equal-cost paths abound there.
+constexpr int kLatticeLengths = 8;
+
+// Whether g's edges have at most `limit` distinct weights (to 1e-9).
+bool fewEdgeLengths(const Graph& g, int limit) {
+  std::vector<double> seen;
+  for (VertexId v = 0; v < g.numVertices(); ++v)
+    for (const Edge& e : g.neighbors(v)) {
+      bool known = false;
+      for (double w : seen) known = known || std::fabs(w - e.weight) <= 1e-9;
+      if (known) continue;
+      if (static_cast<int>(seen.size()) == limit) return false;
+      seen.push_back(e.weight);
+    }
+  return true;
+}
+
 class CcbsSolver : public Solver {
  public:
   CcbsSolver() {
@@ -932,6 +953,11 @@ class CcbsSolver : public Solver {
     declareParam("w", "1", ParamDomain::real(1, std::numeric_limits<double>::infinity()),
                  "suboptimality bound: w > 1 runs the focal search (ECBS-style, both levels), "
                  "whose plan costs at most w times the optimum; 1: optimal");
+    declareParam("conflict_avoidance", "auto", ParamDomain::oneOf({"auto"}, true),
+                 "w = 1: the low level breaks ties in f by the fewest collisions with the "
+                 "node's other paths (optimal all the same); auto: on when the graph's edges "
+                 "have at most 8 distinct lengths (2^k grids, where equal-cost paths abound), "
+                 "off otherwise (roadmaps, where ties are rare and the counting costs time)");
     declareParam("prioritized_root", "on", ParamDomain::onOff(),
                  "w > 1: the root's paths by prioritized planning (sipp-pp's exact "
                  "reservations, shortest first, up to 4 orders); a conflict-free plan costing "
@@ -995,6 +1021,9 @@ class CcbsSolver : public Solver {
     o.precision = doubleParam("precision");
     o.w = doubleParam("w");
     o.prioritizedRoot = boolParam("prioritized_root");
+    const std::string avoidance = param("conflict_avoidance");
+    o.conflictAvoidance = avoidance == "auto" ? fewEdgeLengths(problem.g(), kLatticeLengths)
+                                              : boolParam("conflict_avoidance");
     const auto t0 = std::chrono::steady_clock::now();
     res = keep(std::make_unique<CcbsSearch>(problem, o, deadline)).run();
     res.stats.runtimeSeconds =

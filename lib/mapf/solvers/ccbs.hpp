@@ -37,6 +37,12 @@
 //   (registered by programs that link the geometry module); discs keep the closed forms.
 // - Bypass (ICBS, Boyarski et al. 2015): when a classified conflict's replan of one agent
 //   costs nothing more and has fewer conflicts, the node adopts it instead of branching.
+// - Conflict avoidance (parameter conflict_avoidance, auto): the low level breaks ties in f
+//   by the fewest collisions with the node's other paths (the conflict avoidance table of
+//   CBS's low level; optimal all the same). auto turns it on for graphs whose edges have at
+//   most 8 distinct lengths (2^k grids): there equal-cost paths abound and the choice among
+//   them decides how many conflicts are left to split; on roadmaps ties are rare and the
+//   counting only costs time.
 // Positions are the vertices' (x, y); z is ignored. Stay-at-target only; sum of costs or makespan. Every disc overlap is a conflict: the
 // discrete forbidden-conflict kinds of Rules do not apply.
 // Point agents (radius 0, no shape): two points keep the headway of model/point_agents.hpp
