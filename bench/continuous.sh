@@ -4,13 +4,14 @@
 # task file).
 #
 # Usage: bench/continuous.sh [--tasks N | --task-range A-B] [--time SEC] [--family NAME]...
-#                            [--agents A,B,...]
+#                            [--agents A,B,...] [--param K=V]...
 #   --tasks N      tasks per agent count (default 25, the protocol; fewer = a quick sample)
 #   --task-range A-B  tasks A to B instead (e.g. 1-5 to develop on, 6-15 to report on)
 #   --time SEC     time limit per run (default 30)
 #   --family NAME  one of: empty-k3 den520d-k3 den520d-k4 den520d-k5 warehouse-k3 sparse
 #                  dense super-dense (repeatable; default: all but super-dense)
 #   --agents LIST  agent counts (default: a per-family list around its published limit)
+#   --param K=V    a parameter of mapf's ccbs (repeatable), e.g. conflict_avoidance=off
 # Environment:
 #   MAPF_BIN   mapf binary (default build/mapf, built in Release if missing)
 #   CCBS_BIN   a Continuous-CBS binary: when set, it runs side by side on the same tasks
@@ -41,6 +42,7 @@ import json, math, os, re, subprocess, sys, tempfile, time, zipfile
 mapf_bin, data = sys.argv[1], sys.argv[2]
 args = sys.argv[3:]
 tasks, limit, families, agents_override = 25, 30.0, [], None
+params = []
 first_task = 1
 i = 0
 while i < len(args):
@@ -54,6 +56,7 @@ while i < len(args):
     elif a == "--time": limit = float(args[i + 1]); i += 2
     elif a == "--family": families.append(args[i + 1]); i += 2
     elif a == "--agents": agents_override = [int(x) for x in args[i + 1].split(",")]; i += 2
+    elif a == "--param": params += ["--param", args[i + 1]]; i += 2
     else: sys.exit("unknown argument " + a)
 
 RADIUS = "0.35355339059327373"  # sqrt(2)/4 in full: Continuous-CBS hard-codes it
@@ -128,7 +131,7 @@ def write_config(path, k):
 
 def run_mapf(mp, task, n, k):
     cmd = [mapf_bin, "solve", "--solver", "ccbs", "--ccbs-map", mp, "--ccbs-task", task,
-           "--agents", str(n), "--radius", RADIUS, "--time-limit", str(limit), "--stats-json"]
+           "--agents", str(n), "--radius", RADIUS, "--time-limit", str(limit), "--stats-json"] + params
     if k:
         cmd += ["--neighborhood", str(k)]
     t0 = time.time()
