@@ -63,10 +63,12 @@
 // - Low level: SIPP's focal variant (continuous/sipp.hpp) with the same w, avoiding the other
 //   agents' current paths of the node (continuous/conflict_avoidance.hpp); the child's path
 //   and its lower bound are kept per node.
-// - Root (parameter prioritized_root, on): prioritized planning's paths, each kept when it
-//   costs at most w times its agent's shortest time (ccbs_prioritized_root.hpp); the agents
-//   left out (and all of them with prioritized_root=off, ECBS's root) are planned in turn by
-//   the focal low level, each avoiding the paths planned before it.
+// - Root (parameter prioritized_root, on): prioritized planning's paths
+//   (ccbs_prioritized_root.hpp). A conflict-free plan of them costing at most w times the
+//   agents' shortest times is returned as it is; otherwise each is kept when it costs at most
+//   w times its agent's shortest time, and the agents left out (all of them with
+//   prioritized_root=off, ECBS's root) are planned in turn by the focal low level, each
+//   avoiding the paths planned before it.
 // With w = 1 none of this runs: the search is the optimal one above.
 #include <mapf/solvers/solver.hpp>
 

@@ -4,9 +4,9 @@
 // search of sipp-pp, sipp_pp_search.hpp); an agent that finds no path is skipped, and the
 // next order puts the skipped agents first (up to 4 orders, within a quarter of the time
 // limit; the order with the fewest skipped is kept). ccbs uses these paths in two ways:
-// - When every agent found one, the plan is conflict-free and its cost is at most w times
-//   the sum (makespan: the largest) of the agents' single-agent shortest times, it is a plan
-//   within w of the optimum: ccbs returns it as it is.
+// - When every agent found one, the plan is conflict-free; when its cost is also at most w
+//   times the sum (makespan: the largest) of the agents' single-agent shortest times, it is
+//   within w of the optimum, and ccbs returns it as it is.
 // - Otherwise the root keeps the paths that cost at most w times their agent's shortest time
 //   (its lower bound at the root), so that the node keeps the invariant every node of the
 //   focal search has (each agent's path within w of its bound, ccbs.hpp), and the other
