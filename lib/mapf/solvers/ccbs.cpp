@@ -669,6 +669,21 @@ SolveResult CcbsSearch::run() {
     res.status = SolveStatus::Error;
     return res;
   }
+  // Focal search: prioritized planning first, before the per-agent distance tables below,
+  // which a prioritized plan within the bound does not need (it makes its own as it goes, and
+  // its preparation checks the targets and ends too; where it cannot, the checks below do).
+  std::vector<PrioritizedRootPath> prioritized;
+  if (focal() && opt_.prioritizedRoot) {
+    if (!prioritizedRoot(problem_, opt_.w, deadline_, prioritized, stats_)) return timeout();
+    switch (wholePrioritizedPlan(prioritized, res)) {
+      case Whole::Plan:
+        return res;
+      case Whole::Timeout:
+        return timeout();
+      case Whole::NotAPlan:
+        break;
+    }
+  }
   // Usable subgraphs, one per footprint (discs: by radius; shapes: by the geometry's key),
   // and per-agent exact heuristics.
   graphOf_.assign(n_, -1);
@@ -733,20 +748,8 @@ SolveResult CcbsSearch::run() {
   rootPaths_.resize(n_);
   rootCosts_.resize(n_);
   rootLowerBounds_.resize(n_);
-  std::vector<PrioritizedRootPath> prioritized;
   if (avoiding()) avoid_ = std::make_unique<ConflictAvoidance>(g, detection(), n_);
   if (focal()) {
-    if (opt_.prioritizedRoot) {
-      if (!prioritizedRoot(problem_, opt_.w, deadline_, prioritized, stats_)) return timeout();
-      switch (wholePrioritizedPlan(prioritized, res)) {
-        case Whole::Plan:
-          return res;
-        case Whole::Timeout:
-          return timeout();
-        case Whole::NotAPlan:
-          break;
-      }
-    }
     for (int a = 0; a < static_cast<int>(prioritized.size()); ++a) {
       if (!prioritized[a].withinBound) continue;
       rootPaths_[a] = std::move(prioritized[a].path);
