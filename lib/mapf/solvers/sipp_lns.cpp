@@ -14,31 +14,20 @@
 #include <vector>
 
 #include <mapf/continuous/paths_collide.hpp>
+#include <mapf/solvers/lns_improvement.hpp>
 #include <mapf/solvers/sipp_pp_search.hpp>
 
 namespace mapf {
 
 namespace {
 
-enum class Kind { Agent = 0, Random = 1, Map = 2 };
-constexpr int kKinds = 3;
-
 struct LnsOptions {
   SippPpOptions initial;
-  std::string kind = "adaptive";  // agent, random, map or adaptive
-  int neighborhood = 8;
+  LnsImprovementOptions improvement;
   long long iterations = 0;  // 0: until the time limit
   double initialShare = 0.25;
   unsigned long long seed = 0;
 };
-
-// ALNS (Ropke & Pisinger 2006, as in MAPF-LNS): each kind's weight moves towards the
-// improvement its neighbourhoods gave by this factor.
-constexpr double kReaction = 0.1;
-// ... and stays above this share of the largest, so that every kind is still tried.
-constexpr double kWeightFloor = 0.01;
-// Map neighbourhoods look at most at this many vertices around their centre.
-constexpr int kMapVertices = 4096;
 
 class SippLnsSearch {
  public:
@@ -53,14 +42,12 @@ class SippLnsSearch {
   // The first plan: sipp-pp's orders, then the repair; false when the time ran out.
   bool firstPlan(std::string& why);
   bool repair(std::string& why);
-  void improve();
+  // The improvement (lns_improvement.hpp) until the time limit, the bound on iterations or
+  // the sum of the single-agent shortest times (no plan costs less).
+  void improve(LnsImprovement& lns);
 
-  std::vector<int> neighbourhood(Kind kind);
-  std::vector<int> agentNeighbourhood();
+  // n with random agents added up to the neighbourhood's size.
   std::vector<int> randomNeighbourhood(std::vector<int> n);
-  std::vector<int> mapNeighbourhood();
-  // Adds random agents (not yet in n) until n has `size` agents.
-  void fillRandomly(std::vector<int>& n, int size);
   // The repair's replanning: the agents of n (a random order) against all others, each by
   // planOrSoft; false only on timeout.
   bool replan(const std::vector<int>& n, std::map<int, TimedPath>& fresh);
@@ -71,14 +58,6 @@ class SippLnsSearch {
   // the collision graph, a random walk in it when it is larger than the neighbourhood, and
   // random agents when it is smaller.
   std::vector<int> collisionNeighbourhood(const std::vector<std::set<int>>& collisions);
-
-  // The improvement's replanning: the agents of n withdrawn from the table and replanned in
-  // a random order; kept in the table (true, paths in `fresh`) when every one found a path
-  // and the sum of costs drops, otherwise the old reservations are put back.
-  bool replanInPlace(const std::vector<int>& n, std::map<int, TimedPath>& fresh);
-  void reserveAll();
-  // Agents whose paths visit vertex v (the neighbourhoods' spatial index).
-  void index(int agent, bool add);
   double cost(int a) const { return paths()[a].empty() ? 0 : paths()[a].back().t; }
   const std::vector<TimedPath>& paths() const { return pp_->paths(); }
   // The agents colliding with `a` in the current plan (the table holds all of it), by the
@@ -92,107 +71,14 @@ class SippLnsSearch {
   std::function<void(double)> report_;
   std::mt19937_64 rng_;
   std::unique_ptr<SippPpSearch> pp_;
-  std::vector<std::vector<int>> visitors_;  // per vertex
-  std::vector<char> inSet_;                 // scratch: membership of a neighbourhood
-  std::set<int> tabu_;                      // agent neighbourhoods' centres since the last gain
-  double soc_ = 0;
+  std::vector<char> inSet_;  // scratch: membership of a neighbourhood
   long long iterations_ = 0;
   long long repairIterations_ = 0;
 };
 
-void SippLnsSearch::index(int agent, bool add) {
-  for (const Waypoint& w : paths()[agent]) {
-    std::vector<int>& list = visitors_[w.v];
-    auto it = std::find(list.begin(), list.end(), agent);
-    if (add && it == list.end()) list.push_back(agent);
-    if (!add && it != list.end()) list.erase(it);
-  }
-}
-
-void SippLnsSearch::fillRandomly(std::vector<int>& n, int size) {
-  size = std::min(size, n_);
-  for (int a : n) inSet_[a] = 1;
-  std::uniform_int_distribution<int> any(0, n_ - 1);
-  while (static_cast<int>(n.size()) < size) {
-    const int a = any(rng_);
-    if (inSet_[a]) continue;
-    inSet_[a] = 1;
-    n.push_back(a);
-  }
-  for (int a : n) inSet_[a] = 0;
-}
-
 std::vector<int> SippLnsSearch::randomNeighbourhood(std::vector<int> n) {
-  fillRandomly(n, opt_.neighborhood);
+  addRandomAgents(n, opt_.improvement.neighborhood, n_, rng_);
   return n;
-}
-
-// The agent most delayed over its single-agent shortest time, with the agents met on its
-// current and on its shortest path (those that delay it), a random choice of them when there
-// are more.
-std::vector<int> SippLnsSearch::agentNeighbourhood() {
-  int centre = -1;
-  for (int round = 0; round < 2 && centre < 0; ++round) {
-    double worst = 1e-9;
-    for (int a = 0; a < n_; ++a) {
-      const double delay = cost(a) - pp_->alone(a);
-      if (delay > worst && !tabu_.count(a)) {
-        worst = delay;
-        centre = a;
-      }
-    }
-    if (centre < 0) tabu_.clear();
-  }
-  if (centre < 0) return randomNeighbourhood({});  // no agent is delayed
-  tabu_.insert(centre);
-  std::vector<int> met;
-  inSet_[centre] = 1;
-  for (const TimedPath* p : {&paths()[centre], &pp_->alonePath(centre)})
-    for (const Waypoint& w : *p)
-      for (int b : visitors_[w.v])
-        if (!inSet_[b]) {
-          inSet_[b] = 1;
-          met.push_back(b);
-        }
-  inSet_[centre] = 0;
-  for (int b : met) inSet_[b] = 0;
-  std::shuffle(met.begin(), met.end(), rng_);
-  if (static_cast<int>(met.size()) > opt_.neighborhood - 1) met.resize(opt_.neighborhood - 1);
-  met.insert(met.begin(), centre);
-  return randomNeighbourhood(std::move(met));
-}
-
-// The agents whose paths visit the vertices nearest to a random vertex, breadth first.
-std::vector<int> SippLnsSearch::mapNeighbourhood() {
-  const Graph& g = problem_.g();
-  std::uniform_int_distribution<int> anyVertex(0, g.numVertices() - 1);
-  std::vector<int> n;
-  std::vector<VertexId> queue{anyVertex(rng_)};
-  std::set<VertexId> seen{queue[0]};
-  for (size_t q = 0; q < queue.size() && q < static_cast<size_t>(kMapVertices); ++q) {
-    for (int b : visitors_[queue[q]])
-      if (!inSet_[b] && static_cast<int>(n.size()) < opt_.neighborhood) {
-        inSet_[b] = 1;
-        n.push_back(b);
-      }
-    if (static_cast<int>(n.size()) >= opt_.neighborhood) break;
-    for (const Edge& e : g.neighbors(queue[q]))
-      if (seen.insert(e.to).second) queue.push_back(e.to);
-  }
-  for (int b : n) inSet_[b] = 0;
-  return randomNeighbourhood(std::move(n));
-}
-
-std::vector<int> SippLnsSearch::neighbourhood(Kind kind) {
-  switch (kind) {
-    case Kind::Agent:
-      return agentNeighbourhood();
-    case Kind::Map:
-      return mapNeighbourhood();
-    case Kind::Random:
-      break;
-  }
-  return randomNeighbourhood({});
 }
 
 bool SippLnsSearch::planOrSoft(int a, TimedPath& path) {
@@ -260,15 +146,15 @@ std::vector<int> SippLnsSearch::collisionNeighbourhood(
         component.push_back(b);
       }
   for (int b : component) inSet_[b] = 0;
-  if (static_cast<int>(component.size()) <= opt_.neighborhood)
+  if (static_cast<int>(component.size()) <= opt_.improvement.neighborhood)
     return randomNeighbourhood(std::move(component));
   // A random walk on the collision graph from the centre until it has met enough agents
   // (bounded: a walk may circle in a dense part of the component).
   std::vector<int> n{centre};
   inSet_[centre] = 1;
   int at = centre;
-  for (long long step = 0; static_cast<int>(n.size()) < opt_.neighborhood &&
-                           step < 100LL * opt_.neighborhood; ++step) {
+  for (long long step = 0; static_cast<int>(n.size()) < opt_.improvement.neighborhood &&
+                           step < 100LL * opt_.improvement.neighborhood; ++step) {
     const std::set<int>& next = collisions[at];
     auto it = next.begin();
     std::advance(it, std::uniform_int_distribution<size_t>(0, next.size() - 1)(rng_));
@@ -360,81 +246,12 @@ bool SippLnsSearch::firstPlan(std::string& why) {
   return repair(why);
 }
 
-// The table with every agent's current path, the interval caches held across iterations.
-void SippLnsSearch::reserveAll() {
-  pp_->clearReservations({});
-  pp_->holdCaches();
-  for (int a = 0; a < n_; ++a) pp_->reserve(a, paths()[a]);
-}
-
-bool SippLnsSearch::replanInPlace(const std::vector<int>& n, std::map<int, TimedPath>& fresh) {
-  std::vector<int> order = n;
-  std::shuffle(order.begin(), order.end(), rng_);
-  std::map<int, std::vector<int>> old;
-  for (int a : order) old[a] = pp_->withdraw(a);
-  bool planned = true;
-  for (int a : order) {
-    if (deadline_.expired()) {
-      planned = false;
-      break;
-    }
-    SippResult r = pp_->planAgent(a);
-    if (r.status != SippResult::Status::Found) {
-      planned = false;
-      break;
-    }
-    pp_->reserve(a, r.path);
-    fresh[a] = std::move(r.path);
-  }
-  double gain = 0;
-  for (auto& [a, p] : fresh) gain += cost(a) - p.back().t;
-  if (planned && gain > 1e-9 * std::max(1.0, soc_)) return true;
-  // Restore the old reservations.
-  for (auto& [a, p] : fresh) pp_->withdraw(a);
-  for (auto& [a, ids] : old) pp_->reinstate(a, ids);
-  return planned;
-}
-
-void SippLnsSearch::improve() {
-  std::vector<double> weights(kKinds, 1.0);
-  const std::map<std::string, Kind> kinds{
-      {"agent", Kind::Agent}, {"random", Kind::Random}, {"map", Kind::Map}};
-  std::vector<TimedPath>& paths = pp_->paths();
-  // No plan costs less than the sum of the single-agent shortest times: reached, it is optimal.
-  double lowerBound = 0;
-  for (int a = 0; a < n_; ++a) lowerBound += pp_->alone(a);
-  reserveAll();
+void SippLnsSearch::improve(LnsImprovement& lns) {
+  const double bound = lns.lowerBound() + 1e-9 * std::max(1.0, lns.lowerBound());
   while (!deadline_.expired() && (opt_.iterations == 0 || iterations_ < opt_.iterations) &&
-         soc_ > lowerBound + 1e-9 * std::max(1.0, lowerBound)) {
+         lns.soc() > bound) {
     ++iterations_;
-    // Withdrawn segments stay filed: start afresh when they outnumber the live ones.
-    if (pp_->table().numSegments() > 2 * pp_->table().numLive() + 4096) reserveAll();
-    Kind kind;
-    if (opt_.kind == "adaptive") {
-      std::discrete_distribution<int> pick(weights.begin(), weights.end());
-      kind = static_cast<Kind>(pick(rng_));
-    } else {
-      kind = kinds.at(opt_.kind);
-    }
-    const std::vector<int> n = neighbourhood(kind);
-    std::map<int, TimedPath> fresh;
-    const bool planned = replanInPlace(n, fresh);
-    double gain = 0;
-    for (auto& [a, p] : fresh) gain += cost(a) - p.back().t;
-    if (!planned) gain = 0;
-    double& w = weights[static_cast<int>(kind)];
-    w = kReaction * std::max(0.0, gain) + (1 - kReaction) * w;
-    const double top = *std::max_element(weights.begin(), weights.end());
-    for (double& x : weights) x = std::max(x, kWeightFloor * top);
-    if (!planned || !(gain > 1e-9 * std::max(1.0, soc_))) continue;  // (restored)
-    for (auto& [a, p] : fresh) {
-      index(a, false);
-      paths[a] = std::move(p);
-      index(a, true);
-    }
-    soc_ -= gain;
-    tabu_.clear();
-    report_(soc_);
+    if (lns.step()) report_(lns.soc());
   }
 }
 
@@ -462,15 +279,10 @@ SolveResult SippLnsSearch::run() {
   }
   inSet_.assign(n_, 0);
   if (!firstPlan(why)) return finish(SolveStatus::Timeout, why);
-  visitors_.assign(problem_.g().numVertices(), {});
-  soc_ = 0;
-  for (int a = 0; a < n_; ++a) {
-    index(a, true);
-    soc_ += cost(a);
-  }
-  const double initialSoc = soc_, initialSeconds = deadline_.elapsedSeconds();
-  report_(soc_);
-  improve();
+  LnsImprovement lns(*pp_, problem_, opt_.improvement, rng_, deadline_);
+  const double initialSoc = lns.soc(), initialSeconds = deadline_.elapsedSeconds();
+  report_(lns.soc());
+  improve(lns);
 
   res.status = SolveStatus::Solved;
   res.plan.paths = pp_->paths();
@@ -530,8 +342,8 @@ class SippLnsSolver : public Solver {
     o.initial.restarts = true;
     o.initial.agentDistances = true;
     o.initial.maxOrders = static_cast<long long>(doubleParam("initial_orders"));
-    o.kind = param("neighborhood_kind");
-    o.neighborhood = static_cast<int>(doubleParam("neighborhood"));
+    o.improvement.kind = param("neighborhood_kind");
+    o.improvement.neighborhood = static_cast<int>(doubleParam("neighborhood"));
     o.iterations = static_cast<long long>(doubleParam("iterations"));
     const double share = doubleParam("initial_share");
     o.initial.orderSeconds = deadline.elapsedSeconds() + share * deadline.remainingSeconds();

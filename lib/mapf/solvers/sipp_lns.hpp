@@ -16,7 +16,7 @@
 //    and kept when the number of colliding pairs (by the validator's rule, paths_collide.hpp)
 //    does not grow, until none is left. A pair no plan can separate keeps it going until the
 //    time limit (status timeout).
-// 3. Improvement until the time limit (or parameter iterations): a neighbourhood of
+// 3. Improvement (lns_improvement.hpp) until the time limit (or parameter iterations): a neighbourhood of
 //    `neighborhood` agents is removed and replanned by SIPP in a random order against the
 //    reservations of all the others; the new paths are kept when the sum of costs drops,
 //    otherwise the old ones are restored. It stops early when the sum of costs reaches the
