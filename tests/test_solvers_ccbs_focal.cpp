@@ -81,10 +81,13 @@ bool expectBoundedForAll(const Problem& p, std::vector<double> ws = {1.05, 1.5, 
   const SolveResult opt = optimalRun(p);
   EXPECT_TRUE(opt.status == SolveStatus::Solved || opt.status == SolveStatus::Infeasible)
       << statusName(opt.status) << ": " << opt.message;
+  // The prioritized root with and without its LNS incumbent, and ECBS's root.
+  const std::vector<std::vector<std::pair<std::string, std::string>>> roots = {
+      {}, {{"incumbent", "off"}}, {{"prioritized_root", "off"}}};
   for (double w : ws)
-    for (const char* root : {"on", "off"}) {
-      SCOPED_TRACE("w = " + std::to_string(w) + ", prioritized_root=" + root);
-      const SolveResult r = runCcbs(p, std::to_string(w), {{"prioritized_root", root}});
+    for (const auto& root : roots) {
+      SCOPED_TRACE("w = " + std::to_string(w) + (root.empty() ? "" : ", " + root[0].first + "=off"));
+      const SolveResult r = runCcbs(p, std::to_string(w), root);
       if (opt.status == SolveStatus::Solved)
         expectBounded(p, w, opt, r);
       else
@@ -216,6 +219,27 @@ TEST(SolversCcbsFocal, APrioritizedPlanWithinTheBoundIsTheAnswer) {
   }
   EXPECT_NEAR(whole.stats.lowerBound, shortest, kEps);
   EXPECT_LT(whole.stats.lowerBound, opt.costs.soc);
+}
+
+TEST(SolversCcbsFocal, TheIncumbentReachesTheBoundBeforeTheSearch) {
+  // 15 discs on Continuous-CBS's sparse roadmap at w = 1.02: prioritized planning's plan costs
+  // more than 1.02 times the agents' shortest times, LNS improves it in turns with the search,
+  // and after a few steps it costs less than 1.02 times the search's lower bound; without the
+  // incumbent the search expands more nodes to find a plan within the bound.
+  const std::string dir = benchmarkData("ccbs/Instances/roadmaps/sparse/");
+  Problem p = loadCcbsProblem(dir + "map.xml", dir + "1_task.xml");
+  p.agents.resize(15);
+  for (Agent& a : p.agents) a.radius = kRadius;
+  const SolveResult opt = optimalRun(p);
+  const SolveResult lns = runCcbs(p, "1.02"), search = runCcbs(p, "1.02", {{"incumbent", "off"}});
+  expectBounded(p, 1.02, opt, lns);
+  expectBounded(p, 1.02, opt, search);
+  EXPECT_GT(lns.stats.iterations, 0);
+  EXPECT_LT(lns.stats.expanded, search.stats.expanded);
+  // Each step replans a neighbourhood from a fixed seed: the same run twice.
+  const SolveResult again = runCcbs(p, "1.02");
+  EXPECT_EQ(again.costs.soc, lns.costs.soc);
+  EXPECT_EQ(again.stats.iterations, lns.stats.iterations);
 }
 
 TEST(SolversCcbsFocal, OptimalOnlyWhenWIsOne) {

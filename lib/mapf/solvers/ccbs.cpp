@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <queue>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include <mapf/model/point_agents.hpp>
 #include <mapf/search/focal_list.hpp>
 #include <mapf/solvers/ccbs_prioritized_root.hpp>
+#include <mapf/solvers/lns_improvement.hpp>
 
 namespace mapf {
 
@@ -83,6 +85,7 @@ struct CcbsOptions {
   double w = 1;  // suboptimality bound; > 1: the focal search (ccbs.hpp)
   bool prioritizedRoot = true;  // focal search: the root by prioritized planning
   bool conflictAvoidance = false;  // w = 1: the low level breaks ties by fewest conflicts
+  bool incumbent = true;  // focal search: prioritized planning's plan improved by LNS beside it
 };
 
 // A conflict of a node with its split and, once classified, both children's replans.
@@ -156,6 +159,13 @@ class CcbsSearch {
   // (ccbs_prioritized_root.hpp); Plan: res holds it.
   enum class Whole { Plan, NotAPlan, Timeout };
   Whole wholePrioritizedPlan(const std::vector<PrioritizedRootPath>& pp, SolveResult& res);
+  // Focal search, sum of costs: one LNS step on the incumbent when it has done no more work
+  // than the high-level search since it started (`searchStart`: the low-level expansions
+  // then); Plan when its plan costs at most w times the lower bound (res holds it).
+  Whole improveIncumbent(long long searchStart, SolveResult& res);
+  // Whether the search's own conflict detection finds no conflict in `paths`; false also on
+  // timeout (timedOut_).
+  bool conflictFree(const std::vector<const TimedPath*>& paths);
   // Focal search: each agent's low-level lower bound in node id (a bypass keeps the bound of
   // the path it replaced: its own is for a child's constraints).
   std::vector<double> gatherLowerBounds(int id) const;
@@ -217,6 +227,13 @@ class CcbsSearch {
   std::vector<double> rootLowerBounds_;
   std::vector<double> curLowerBounds_;
   long long pops_ = 0;  // focal search: nodes taken from OPEN/FOCAL
+  // Focal search: the incumbent (lns_improvement.hpp), prioritized planning's plan improved
+  // by large neighbourhood search in turns with the high-level search, SIPP expansion for
+  // SIPP expansion (incumbentWork_: the incumbent's).
+  std::unique_ptr<SippPpSearch> incumbentSearch_;
+  std::unique_ptr<LnsImprovement> incumbent_;
+  std::mt19937_64 incumbentRng_{0};
+  long long incumbentWork_ = 0;
   SolveStats stats_;
   bool timedOut_ = false;
 };
@@ -246,13 +263,48 @@ CcbsSearch::Whole CcbsSearch::wholePrioritizedPlan(const std::vector<Prioritized
   // The search's own conflict detection decides, as for every node.
   std::vector<const TimedPath*> paths(n_);
   for (int a = 0; a < n_; ++a) paths[a] = &pp[a].path;
-  for (int a = 0; a < n_; ++a) {
-    if (deadline_.expired()) return Whole::Timeout;
-    for (int b = a + 1; b < n_; ++b)
-      if (firstConflict(a, *paths[a], b, *paths[b], problem_.g(), detection()))
-        return Whole::NotAPlan;
-  }
+  if (!conflictFree(paths)) return timedOut_ ? Whole::Timeout : Whole::NotAPlan;
   ++stats_.generated;  // the root, which is the answer
+  solved(paths, lb, res);
+  return Whole::Plan;
+}
+
+bool CcbsSearch::conflictFree(const std::vector<const TimedPath*>& paths) {
+  for (int a = 0; a < n_; ++a) {
+    if (deadline_.expired()) {
+      timedOut_ = true;
+      return false;
+    }
+    for (int b = a + 1; b < n_; ++b)
+      if (firstConflict(a, *paths[a], b, *paths[b], problem_.g(), detection())) return false;
+  }
+  return true;
+}
+
+CcbsSearch::Whole CcbsSearch::improveIncumbent(long long searchStart, SolveResult& res) {
+  // Turns by work, not by time, so that a run is reproducible: a step when the incumbent's
+  // SIPP expansions are no more than the search's since it started.
+  const long long searchWork = stats_.lowLevelExpanded - searchStart - incumbentWork_;
+  if (incumbentWork_ > searchWork) return Whole::NotAPlan;
+  // The least lower bound of OPEN seen so far, or the sum of the shortest times if higher.
+  const double lb = std::max(incumbent_->lowerBound(), focalOpen_.lowerBound());
+  if (incumbent_->soc() > incumbent_->lowerBound()) {
+    SolveStats& lns = incumbentSearch_->stats();
+    const long long searches = lns.lowLevelSearches, expanded = lns.lowLevelExpanded;
+    incumbent_->step();
+    stats_.lowLevelSearches += lns.lowLevelSearches - searches;
+    stats_.lowLevelExpanded += lns.lowLevelExpanded - expanded;
+    incumbentWork_ += std::max(1LL, lns.lowLevelExpanded - expanded);
+    stats_.iterations = incumbent_->steps();
+  }
+  if (incumbent_->soc() > opt_.w * lb) return Whole::NotAPlan;
+  std::vector<const TimedPath*> paths(n_);
+  for (int a = 0; a < n_; ++a) paths[a] = &incumbent_->paths()[a];
+  if (!conflictFree(paths)) {
+    if (timedOut_) return Whole::Timeout;
+    incumbent_.reset();  // (not expected: every path avoids the others' exact reservations)
+    return Whole::NotAPlan;
+  }
   solved(paths, lb, res);
   return Whole::Plan;
 }
@@ -674,7 +726,10 @@ SolveResult CcbsSearch::run() {
   // its preparation checks the targets and ends too; where it cannot, the checks below do).
   std::vector<PrioritizedRootPath> prioritized;
   if (focal() && opt_.prioritizedRoot) {
-    if (!prioritizedRoot(problem_, opt_.w, deadline_, prioritized, stats_)) return timeout();
+    std::unique_ptr<SippPpSearch>* keep =
+        opt_.incumbent && !makespan() ? &incumbentSearch_ : nullptr;
+    if (!prioritizedRoot(problem_, opt_.w, deadline_, prioritized, stats_, keep))
+      return timeout();
     switch (wholePrioritizedPlan(prioritized, res)) {
       case Whole::Plan:
         return res;
@@ -682,6 +737,12 @@ SolveResult CcbsSearch::run() {
         return timeout();
       case Whole::NotAPlan:
         break;
+    }
+    if (incumbentSearch_) {
+      incumbentSearch_->keepAgentDistances();
+      incumbent_ = std::make_unique<LnsImprovement>(*incumbentSearch_, problem_,
+                                                    LnsImprovementOptions{}, incumbentRng_,
+                                                    deadline_);
     }
   }
   // Usable subgraphs, one per footprint (discs: by radius; shapes: by the geometry's key),
@@ -792,9 +853,18 @@ SolveResult CcbsSearch::run() {
 
   std::vector<const TimedPath*> paths;
   std::vector<double> costs;
+  const long long searchStart = stats_.lowLevelExpanded;
   while (true) {
     if (deadline_.expired()) timedOut_ = true;
     if (timedOut_) break;
+    if (incumbent_) switch (improveIncumbent(searchStart, res)) {
+        case Whole::Plan:
+          return res;
+        case Whole::Timeout:
+          return timeout();
+        case Whole::NotAPlan:
+          break;
+      }
     OpenItem top{0, 0, 0};
     if (!popOpen(top)) break;
     const int id = top.id;
@@ -967,6 +1037,12 @@ class CcbsSolver : public Solver {
                  "at most w times the agents' shortest times is the answer, otherwise each "
                  "path within w of its agent's shortest time is kept; off: ECBS's root (each "
                  "agent's focal path avoiding the ones before it)");
+    declareParam("incumbent", "on", ParamDomain::onOff(),
+                 "w > 1, sum of costs, when the prioritized root is a plan above the bound: "
+                 "large neighbourhood search improves it (as sipp-lns, seed 0) in turns with "
+                 "the high-level search (as many SIPP expansions as the search); it is the "
+                 "answer once it costs at most w times the search's lower bound (stats-json "
+                 "iterations: its steps)");
   }
   std::string name() const override { return "ccbs"; }
   std::string description() const override {
@@ -1024,6 +1100,7 @@ class CcbsSolver : public Solver {
     o.precision = doubleParam("precision");
     o.w = doubleParam("w");
     o.prioritizedRoot = boolParam("prioritized_root");
+    o.incumbent = boolParam("incumbent");
     const std::string avoidance = param("conflict_avoidance");
     o.conflictAvoidance = avoidance == "auto" ? fewEdgeLengths(problem.g(), kLatticeLengths)
                                               : boolParam("conflict_avoidance");

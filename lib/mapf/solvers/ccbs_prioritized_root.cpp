@@ -40,11 +40,13 @@ bool planPass(SippPpSearch& pp, const std::vector<int>& order, double w, const D
 }  // namespace
 
 bool prioritizedRoot(const Problem& problem, double w, const Deadline& deadline,
-                     std::vector<PrioritizedRootPath>& root, SolveStats& stats) {
+                     std::vector<PrioritizedRootPath>& root, SolveStats& stats,
+                     std::unique_ptr<SippPpSearch>* search) {
   const int n = problem.numAgents();
   root.assign(n, {});
   SippPpOptions options;
-  SippPpSearch pp(problem, options, deadline);
+  auto kept = std::make_unique<SippPpSearch>(problem, options, deadline);
+  SippPpSearch& pp = *kept;
   std::string why;
   // Not ready but in time: ccbs's own checks decide (it found the problem feasible so far).
   if (pp.prepare(why) != SippPpSearch::Prepared::Ready) return !deadline.expired();
@@ -72,6 +74,11 @@ bool prioritizedRoot(const Problem& problem, double w, const Deadline& deadline,
   }
   stats.lowLevelSearches += pp.stats().lowLevelSearches;
   stats.lowLevelExpanded += pp.stats().lowLevelExpanded;
+  if (inTime && search && fewestFailed == 0) {
+    pp.paths().assign(n, {});
+    for (int a = 0; a < n; ++a) pp.paths()[a] = root[a].path;
+    *search = std::move(kept);
+  }
   return inTime;
 }
 

@@ -14,8 +14,10 @@
 // ECBS's root plans each agent to avoid the paths before it as far as its focal low level
 // finds; prioritized planning forbids every collision with them instead, which on sparse
 // roadmaps (long edges, where the focal low level leaves many conflicts) is often the plan.
+#include <memory>
 #include <vector>
 
+#include <mapf/solvers/sipp_pp_search.hpp>
 #include <mapf/solvers/solver.hpp>
 
 namespace mapf {
@@ -29,8 +31,10 @@ struct PrioritizedRootPath {
 };
 
 /// One entry per agent; false when the deadline passed. The low-level work is
-/// added to `stats`.
+/// added to `stats`. When every agent found a path and `search` is given, it receives the
+/// search with that plan in its paths() (for ccbs's incumbent, lns_improvement.hpp).
 bool prioritizedRoot(const Problem& problem, double w, const Deadline& deadline,
-                     std::vector<PrioritizedRootPath>& root, SolveStats& stats);
+                     std::vector<PrioritizedRootPath>& root, SolveStats& stats,
+                     std::unique_ptr<SippPpSearch>* search = nullptr);
 
 }  // namespace mapf

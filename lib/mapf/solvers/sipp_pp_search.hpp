@@ -75,6 +75,9 @@ class SippPpSearch {
   /// Keeps the interval caches whatever is planned (withdraw and reinstate keep them exact)
   /// until the next clearReservations.
   void holdCaches();
+  /// From now on each agent keeps its own distances to its goal (SippPpOptions::
+  /// agentDistances), for a search that plans the same agents again and again.
+  void keepAgentDistances() { opt_.agentDistances = true; }
   /// Plans `agent` by SIPP against the current reservations (not reserving it).
   SippResult planAgent(int agent);
   /// Plans `agent` by soft SIPP (soft_sipp.hpp) against the current reservations: the
