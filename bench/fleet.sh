@@ -214,11 +214,12 @@ def mapf_result(out, err, code):
     if soc is not None and not js.get("validated"):
         status = "invalid"
     note = js.get("message", "")[:160] if status == "error" else ""
-    if "initial_soc" in js and soc is not None:  # an anytime solver (sipp-lns)
+    if js.get("initial_soc") is not None and soc is not None:  # anytime (sipp-lns, ccbs's incumbent)
         note = f"first plan soc {js['initial_soc']:.2f} at {js.get('initial_runtime_s', 0):.2f} s, " \
                f"{js.get('iterations', 0)} iterations"
-    elif js.get("lower_bound") and soc is not None:  # a solver's proven bound (ccbs, any w)
-        note = f"solver lower bound {js['lower_bound']:.2f}, soc / it {soc / js['lower_bound']:.4f}"
+    if js.get("lower_bound") and soc is not None:  # a solver's proven bound (ccbs, any w)
+        note += (", " if note else "") + \
+            f"solver lower bound {js['lower_bound']:.2f}, soc / it {soc / js['lower_bound']:.4f}"
     return status, soc, js.get("runtime_s"), note
 
 def aasipp_files(n, tasks):

@@ -235,6 +235,7 @@ TEST(SolversCcbsFocal, TheIncumbentReachesTheBoundBeforeTheSearch) {
   expectBounded(p, 1.02, opt, lns);
   expectBounded(p, 1.02, opt, search);
   EXPECT_GT(lns.stats.iterations, 0);
+  EXPECT_GE(lns.stats.initialSoc, lns.costs.soc - kEps);  // (the prioritized plan, improved)
   EXPECT_LT(lns.stats.expanded, search.stats.expanded);
   // Each step replans a neighbourhood from a fixed seed: the same run twice.
   const SolveResult again = runCcbs(p, "1.02");

@@ -48,7 +48,8 @@ Solves a MAPF problem and writes its plan.
       --stats-json         print one JSON object on stdout: solved, status, soc,
                            makespan, fuel, runtime_s, expanded, generated, ...
                            (anytime solvers, sipp-lns: also initial_soc,
-                           initial_runtime_s, iterations, repair_iterations)
+                           initial_runtime_s, iterations, repair_iterations;
+                           ccbs w > 1 too when it keeps an incumbent)
       --progress           print the sum of costs on stderr as it falls, one line
                            "progress SECONDS SOC" per improvement of an anytime
                            solver (sipp-lns); other solvers print their final one

@@ -743,6 +743,11 @@ SolveResult CcbsSearch::run() {
       incumbent_ = std::make_unique<LnsImprovement>(*incumbentSearch_, problem_,
                                                     LnsImprovementOptions{}, incumbentRng_,
                                                     deadline_);
+      // Reported as an anytime solver's: the incumbent's first plan and its steps.
+      stats_.initialSoc = incumbent_->soc();
+      stats_.initialRuntimeSeconds = deadline_.elapsedSeconds();
+      stats_.iterations = 0;
+      stats_.repairIterations = 0;
     }
   }
   // Usable subgraphs, one per footprint (discs: by radius; shapes: by the geometry's key),

@@ -69,6 +69,14 @@
 //   w times its agent's shortest time, and the agents left out (all of them with
 //   prioritized_root=off, ECBS's root) are planned in turn by the focal low level, each
 //   avoiding the paths planned before it.
+// - Incumbent (parameter incumbent, on; sum of costs): when prioritized planning gave every
+//   agent a path but the plan costs more than w times the shortest times, large
+//   neighbourhood search (lns_improvement.hpp) improves that plan in turns with the search,
+//   one step whenever its SIPP expansions are no more than the search's. Its plan is the
+//   answer once it costs at most w times the lower bound: the larger of the sum of the
+//   shortest times and OPEN's least lower bound so far (focal_list.hpp), both lower bounds
+//   on the optimum, so the plan is within w of it. Turns by work, not time: a run is
+//   reproducible.
 // With w = 1 none of this runs: the search is the optimal one above.
 #include <mapf/solvers/solver.hpp>
 

@@ -39,9 +39,10 @@ struct SolveStats {
   /// solvers that report one (ccbs: the least lower bound of its OPEN list, the cost itself
   /// when optimal); NaN when not reported.
   double lowerBound = std::numeric_limits<double>::quiet_NaN();
-  /// Anytime solvers (sipp-lns; -1 for the others): the sum of costs of the first plan found,
-  /// the seconds it took, the improvement iterations run after it and the repair iterations
-  /// run before it (0 when the first plan needed no repair).
+  /// Anytime solvers (sipp-lns, and ccbs's focal search when it keeps an incumbent; -1 for
+  /// the others): the sum of costs of the first plan found, the seconds it took, the
+  /// improvement iterations run after it and the repair iterations run before it (0 when the
+  /// first plan needed no repair).
   double initialSoc = -1;
   double initialRuntimeSeconds = -1;
   long long iterations = -1;
