@@ -730,14 +730,8 @@ SolveResult CcbsSearch::run() {
         opt_.incumbent && !makespan() ? &incumbentSearch_ : nullptr;
     if (!prioritizedRoot(problem_, opt_.w, deadline_, prioritized, stats_, keep))
       return timeout();
-    switch (wholePrioritizedPlan(prioritized, res)) {
-      case Whole::Plan:
-        return res;
-      case Whole::Timeout:
-        return timeout();
-      case Whole::NotAPlan:
-        break;
-    }
+    if (const Whole w = wholePrioritizedPlan(prioritized, res); w != Whole::NotAPlan)
+      return w == Whole::Plan ? res : timeout();
     if (incumbentSearch_) {
       incumbentSearch_->keepAgentDistances();
       incumbent_ = std::make_unique<LnsImprovement>(*incumbentSearch_, problem_,
@@ -862,14 +856,9 @@ SolveResult CcbsSearch::run() {
   while (true) {
     if (deadline_.expired()) timedOut_ = true;
     if (timedOut_) break;
-    if (incumbent_) switch (improveIncumbent(searchStart, res)) {
-        case Whole::Plan:
-          return res;
-        case Whole::Timeout:
-          return timeout();
-        case Whole::NotAPlan:
-          break;
-      }
+    if (incumbent_)
+      if (const Whole w = improveIncumbent(searchStart, res); w != Whole::NotAPlan)
+        return w == Whole::Plan ? res : timeout();
     OpenItem top{0, 0, 0};
     if (!popOpen(top)) break;
     const int id = top.id;
