@@ -20,6 +20,7 @@
 #include <mapf/continuous/sipp.hpp>
 #include <mapf/model/point_agents.hpp>
 #include <mapf/search/focal_list.hpp>
+#include <mapf/solvers/ccbs_pairwise_bound.hpp>
 #include <mapf/solvers/ccbs_prioritized_root.hpp>
 #include <mapf/solvers/lns_improvement.hpp>
 
@@ -86,7 +87,14 @@ struct CcbsOptions {
   bool prioritizedRoot = true;  // focal search: the root by prioritized planning
   bool conflictAvoidance = false;  // w = 1: the low level breaks ties by fewest conflicts
   bool incumbent = true;  // focal search: prioritized planning's plan improved by LNS beside it
+  bool pairwiseBound = true;  // focal search with an incumbent: the root's bound from pairs
+  long long maxExpanded = 0;  // > 0: stop (timeout) after this many expansions (a pair's search)
 };
+
+// The pairwise bound's searches of two agents: at most this many high-level expansions each,
+// and none started once this share of the time limit has passed.
+constexpr long long kPairExpansions = 256;
+constexpr double kPairShare = 0.25;
 
 // A conflict of a node with its split and, once classified, both children's replans.
 struct ConflictEntry {
@@ -163,6 +171,12 @@ class CcbsSearch {
   // than the high-level search since it started (`searchStart`: the low-level expansions
   // then); Plan when its plan costs at most w times the lower bound (res holds it).
   Whole improveIncumbent(long long searchStart, SolveResult& res);
+  // Focal search with an incumbent: the sum of the shortest times plus the pairwise bound
+  // (ccbs_pairwise_bound.hpp) over the pairs whose shortest paths conflict.
+  double pairwiseLowerBound();
+  // The optimal sum of costs of agents a and b alone less their shortest times; negative when
+  // its search ran out of expansions or time.
+  double pairDelta(int a, int b);
   // Whether the search's own conflict detection finds no conflict in `paths`; false also on
   // timeout (timedOut_).
   bool conflictFree(const std::vector<const TimedPath*>& paths);
@@ -267,6 +281,36 @@ CcbsSearch::Whole CcbsSearch::wholePrioritizedPlan(const std::vector<Prioritized
   ++stats_.generated;  // the root, which is the answer
   solved(paths, lb, res);
   return Whole::Plan;
+}
+
+double CcbsSearch::pairDelta(int a, int b) {
+  Problem two = problem_;
+  two.agents = {problem_.agents[a], problem_.agents[b]};
+  CcbsOptions o = opt_;
+  o.w = 1;
+  o.incumbent = false;
+  o.maxExpanded = kPairExpansions;
+  const SolveResult r = CcbsSearch(two, o, deadline_).run();
+  stats_.lowLevelSearches += r.stats.lowLevelSearches;
+  stats_.lowLevelExpanded += r.stats.lowLevelExpanded;
+  if (r.status != SolveStatus::Solved) return -1;
+  // (less a rounding margin: the two searches' shortest times may differ in the last bits)
+  const double alone = incumbentSearch_->alone(a) + incumbentSearch_->alone(b);
+  return r.costs.soc - alone - kCostEps * std::max(1.0, r.costs.soc);
+}
+
+double CcbsSearch::pairwiseLowerBound() {
+  double lb = 0;
+  for (int a = 0; a < n_; ++a) lb += incumbentSearch_->alone(a);
+  const double limit = deadline_.elapsedSeconds() + deadline_.remainingSeconds();
+  std::vector<std::pair<int, int>> candidates;
+  for (int a = 0; a < n_ && !deadline_.expired(); ++a)
+    for (int b = a + 1; b < n_; ++b)
+      if (firstConflict(a, incumbentSearch_->alonePath(a), b, incumbentSearch_->alonePath(b),
+                        problem_.g(), detection()))
+        candidates.emplace_back(a, b);
+  const auto delta = [this](int a, int b) { return pairDelta(a, b); };
+  return lb + pairwiseMatching(n_, candidates, delta, deadline_, kPairShare * limit);
 }
 
 bool CcbsSearch::conflictFree(const std::vector<const TimedPath*>& paths) {
@@ -836,6 +880,7 @@ SolveResult CcbsSearch::run() {
     Node root;
     root.cost = planCost(rootCosts_);
     root.lb = focal() ? planCost(rootLowerBounds_) : root.cost;
+    if (incumbent_ && opt_.pairwiseBound) root.lb = std::max(root.lb, pairwiseLowerBound());
     std::vector<const TimedPath*> paths(n_);
     for (int a = 0; a < n_; ++a) paths[a] = &rootPaths_[a];
     for (int a = 0; a < n_; ++a) {
@@ -854,7 +899,8 @@ SolveResult CcbsSearch::run() {
   std::vector<double> costs;
   const long long searchStart = stats_.lowLevelExpanded;
   while (true) {
-    if (deadline_.expired()) timedOut_ = true;
+    if (deadline_.expired() || (opt_.maxExpanded > 0 && stats_.expanded >= opt_.maxExpanded))
+      timedOut_ = true;
     if (timedOut_) break;
     if (incumbent_)
       if (const Whole w = improveIncumbent(searchStart, res); w != Whole::NotAPlan)
@@ -1037,6 +1083,11 @@ class CcbsSolver : public Solver {
                  "the high-level search (as many SIPP expansions as the search); it is the "
                  "answer once it costs at most w times the search's lower bound (stats-json "
                  "iterations: its steps)");
+    declareParam("pairwise_bound", "on", ParamDomain::onOff(),
+                 "with the incumbent: the root's lower bound from pairs of agents whose "
+                 "shortest paths conflict, each pair solved optimally alone (at most 256 "
+                 "expansions, within a quarter of the time limit), plus a greedy matching of "
+                 "their extra costs (CBSH's weighted dependency graph at the root)");
   }
   std::string name() const override { return "ccbs"; }
   std::string description() const override {
@@ -1095,6 +1146,7 @@ class CcbsSolver : public Solver {
     o.w = doubleParam("w");
     o.prioritizedRoot = boolParam("prioritized_root");
     o.incumbent = boolParam("incumbent");
+    o.pairwiseBound = boolParam("pairwise_bound");
     const std::string avoidance = param("conflict_avoidance");
     o.conflictAvoidance = avoidance == "auto" ? fewEdgeLengths(problem.g(), kLatticeLengths)
                                               : boolParam("conflict_avoidance");
