@@ -22,7 +22,7 @@
 #include <mapf/io/grid_problem.hpp>
 #include <mapf/io/task_problem.hpp>
 #include <mapf/search/focal_list.hpp>
-#include <mapf/solvers/ccbs_pairwise_bound.hpp>
+#include <mapf/solvers/ccbs_group_bound.hpp>
 #include <mapf/solvers/builtin_solvers.hpp>
 #include <mapf/solvers/solver.hpp>
 
@@ -244,10 +244,10 @@ TEST(SolversCcbsFocal, TheIncumbentReachesTheBoundBeforeTheSearch) {
   EXPECT_EQ(again.stats.iterations, lns.stats.iterations);
 }
 
-TEST(SolversCcbsFocal, ThePairwiseBoundOfTwoAgentsIsTheirOptimum) {
+TEST(SolversCcbsFocal, TheGroupBoundOfTwoAgentsIsTheirOptimum) {
   // Agents 1 and 10 of the sparse roadmap's task 1 need about 18.4 more together than their
   // shortest times. With w barely above 1 the prioritized plan is above the bound, so the
-  // incumbent and the pairwise bound run: the pair's own optimum is the root's bound, so the
+  // incumbent and the group bound run: the pair's own optimum is the root's bound, so the
   // reported lower bound is the optimum itself, reached sooner than by the search alone
   // (which needs more nodes to raise its bound to where the plan is within it).
   const std::string dir = benchmarkData("ccbs/Instances/roadmaps/sparse/");
@@ -255,27 +255,39 @@ TEST(SolversCcbsFocal, ThePairwiseBoundOfTwoAgentsIsTheirOptimum) {
   p.agents = {p.agents[1], p.agents[10]};
   for (Agent& a : p.agents) a.radius = kRadius;
   const SolveResult opt = optimalRun(p);
-  const SolveResult pairs = runCcbs(p, "1.0001"),
-                    plain = runCcbs(p, "1.0001", {{"pairwise_bound", "off"}});
-  expectBounded(p, 1.0001, opt, pairs);
+  const SolveResult groups = runCcbs(p, "1.0001"),
+                    plain = runCcbs(p, "1.0001", {{"group_bound", "off"}});
+  expectBounded(p, 1.0001, opt, groups);
   expectBounded(p, 1.0001, opt, plain);
-  EXPECT_GE(pairs.stats.iterations, 0) << "the incumbent ran";
-  EXPECT_NEAR(pairs.stats.lowerBound, opt.costs.soc, 1e-6);
-  EXPECT_LT(pairs.stats.expanded, plain.stats.expanded);
+  EXPECT_GE(groups.stats.iterations, 0) << "the incumbent ran";
+  EXPECT_NEAR(groups.stats.lowerBound, opt.costs.soc, 1e-6);
+  EXPECT_LT(groups.stats.expanded, plain.stats.expanded);
 }
 
-TEST(SolversCcbsFocal, APairwiseMatchingTakesTheHeaviestDisjointPairs) {
-  // Deltas: (0,1) 5, (1,2) 7, (2,3) 4, (0,3) 1, (4,5) not found: greedy takes (1,2), then
-  // (0,3); (0,1) and (2,3) share an agent with it.
+TEST(SolversCcbsFocal, GroupsArePairsMatchedHeaviestFirstThenUnions) {
+  // Pair deltas: (0,1) 5, (1,2) 7, (2,3) 4, (0,3) 1, (4,5) not found. Matching: (1,2), then
+  // (0,3). Unions, heaviest pair first: (1,2) is one group; (0,1) joins {0,3} and {1,2},
+  // whose delta (given: 20 for four agents) beats 7 + 1.
   const std::vector<std::pair<int, int>> pairs = {{0, 1}, {1, 2}, {2, 3}, {0, 3}, {4, 5}};
-  const auto delta = [](int a, int b) {
+  std::vector<std::vector<int>> asked;
+  const auto delta = [&](const std::vector<int>& g) {
+    asked.push_back(g);
+    if (g.size() > 2) return g.size() == 4 ? 20.0 : -1.0;
+    const int a = g[0], b = g[1];
     if (a == 4) return -1.0;
     return a == 0 && b == 1 ? 5.0 : a == 1 ? 7.0 : a == 2 ? 4.0 : 1.0;
   };
   const Deadline d = Deadline::in(kEnough);
-  EXPECT_DOUBLE_EQ(pairwiseMatching(6, pairs, delta, d, kInf), 8.0);
-  // No pair is tried once the time for them has passed.
-  EXPECT_DOUBLE_EQ(pairwiseMatching(6, pairs, delta, d, 0), 0.0);
+  GroupBoundOptions o;
+  EXPECT_DOUBLE_EQ(groupBound(6, pairs, delta, d, o), 20.0);
+  // With groups of at most 2 agents, the matching alone.
+  o.maxGroup = 2;
+  asked.clear();
+  EXPECT_DOUBLE_EQ(groupBound(6, pairs, delta, d, o), 8.0);
+  EXPECT_EQ(asked.size(), pairs.size());
+  // No group is solved once the time for them has passed.
+  o.untilSeconds = 0;
+  EXPECT_DOUBLE_EQ(groupBound(6, pairs, delta, d, o), 0.0);
 }
 
 TEST(SolversCcbsFocal, OptimalOnlyWhenWIsOne) {

@@ -20,7 +20,7 @@
 #include <mapf/continuous/sipp.hpp>
 #include <mapf/model/point_agents.hpp>
 #include <mapf/search/focal_list.hpp>
-#include <mapf/solvers/ccbs_pairwise_bound.hpp>
+#include <mapf/solvers/ccbs_group_bound.hpp>
 #include <mapf/solvers/ccbs_prioritized_root.hpp>
 #include <mapf/solvers/lns_improvement.hpp>
 
@@ -87,14 +87,14 @@ struct CcbsOptions {
   bool prioritizedRoot = true;  // focal search: the root by prioritized planning
   bool conflictAvoidance = false;  // w = 1: the low level breaks ties by fewest conflicts
   bool incumbent = true;  // focal search: prioritized planning's plan improved by LNS beside it
-  bool pairwiseBound = true;  // focal search with an incumbent: the root's bound from pairs
-  long long maxExpanded = 0;  // > 0: stop (timeout) after this many expansions (a pair's search)
+  bool groupBound = true;  // focal search with an incumbent: the root's bound from groups
+  long long maxExpanded = 0;  // > 0: stop (timeout) after this many expansions (a group's search)
 };
 
-// The pairwise bound's searches of two agents: at most this many high-level expansions each,
-// and none started once this share of the time limit has passed.
-constexpr long long kPairExpansions = 256;
-constexpr double kPairShare = 0.25;
+// The group bound's searches: at most this many high-level expansions each, and none started
+// once this share of the time limit has passed.
+constexpr long long kGroupExpansions = 256;
+constexpr double kGroupShare = 0.25;
 
 // A conflict of a node with its split and, once classified, both children's replans.
 struct ConflictEntry {
@@ -171,12 +171,12 @@ class CcbsSearch {
   // than the high-level search since it started (`searchStart`: the low-level expansions
   // then); Plan when its plan costs at most w times the lower bound (res holds it).
   Whole improveIncumbent(long long searchStart, SolveResult& res);
-  // Focal search with an incumbent: the sum of the shortest times plus the pairwise bound
-  // (ccbs_pairwise_bound.hpp) over the pairs whose shortest paths conflict.
-  double pairwiseLowerBound();
-  // The optimal sum of costs of agents a and b alone less their shortest times; negative when
-  // its search ran out of expansions or time.
-  double pairDelta(int a, int b);
+  // Focal search with an incumbent: the sum of the shortest times plus the group bound
+  // (ccbs_group_bound.hpp), from the pairs whose shortest paths conflict.
+  double groupLowerBound();
+  // The optimal sum of costs of `agents` alone less their shortest times; negative when its
+  // search ran out of expansions or time.
+  double groupDelta(const std::vector<int>& agents);
   // Whether the search's own conflict detection finds no conflict in `paths`; false also on
   // timeout (timedOut_).
   bool conflictFree(const std::vector<const TimedPath*>& paths);
@@ -283,23 +283,25 @@ CcbsSearch::Whole CcbsSearch::wholePrioritizedPlan(const std::vector<Prioritized
   return Whole::Plan;
 }
 
-double CcbsSearch::pairDelta(int a, int b) {
-  Problem two = problem_;
-  two.agents = {problem_.agents[a], problem_.agents[b]};
+double CcbsSearch::groupDelta(const std::vector<int>& agents) {
+  Problem group = problem_;
+  group.agents.clear();
+  for (int a : agents) group.agents.push_back(problem_.agents[a]);
   CcbsOptions o = opt_;
   o.w = 1;
   o.incumbent = false;
-  o.maxExpanded = kPairExpansions;
-  const SolveResult r = CcbsSearch(two, o, deadline_).run();
+  o.maxExpanded = kGroupExpansions;
+  const SolveResult r = CcbsSearch(group, o, deadline_).run();
   stats_.lowLevelSearches += r.stats.lowLevelSearches;
   stats_.lowLevelExpanded += r.stats.lowLevelExpanded;
   if (r.status != SolveStatus::Solved) return -1;
   // (less a rounding margin: the two searches' shortest times may differ in the last bits)
-  const double alone = incumbentSearch_->alone(a) + incumbentSearch_->alone(b);
+  double alone = 0;
+  for (int a : agents) alone += incumbentSearch_->alone(a);
   return r.costs.soc - alone - kCostEps * std::max(1.0, r.costs.soc);
 }
 
-double CcbsSearch::pairwiseLowerBound() {
+double CcbsSearch::groupLowerBound() {
   double lb = 0;
   for (int a = 0; a < n_; ++a) lb += incumbentSearch_->alone(a);
   const double limit = deadline_.elapsedSeconds() + deadline_.remainingSeconds();
@@ -309,8 +311,10 @@ double CcbsSearch::pairwiseLowerBound() {
       if (firstConflict(a, incumbentSearch_->alonePath(a), b, incumbentSearch_->alonePath(b),
                         problem_.g(), detection()))
         candidates.emplace_back(a, b);
-  const auto delta = [this](int a, int b) { return pairDelta(a, b); };
-  return lb + pairwiseMatching(n_, candidates, delta, deadline_, kPairShare * limit);
+  const auto delta = [this](const std::vector<int>& agents) { return groupDelta(agents); };
+  GroupBoundOptions o;
+  o.untilSeconds = kGroupShare * limit;
+  return lb + groupBound(n_, candidates, delta, deadline_, o);
 }
 
 bool CcbsSearch::conflictFree(const std::vector<const TimedPath*>& paths) {
@@ -880,7 +884,7 @@ SolveResult CcbsSearch::run() {
     Node root;
     root.cost = planCost(rootCosts_);
     root.lb = focal() ? planCost(rootLowerBounds_) : root.cost;
-    if (incumbent_ && opt_.pairwiseBound) root.lb = std::max(root.lb, pairwiseLowerBound());
+    if (incumbent_ && opt_.groupBound) root.lb = std::max(root.lb, groupLowerBound());
     std::vector<const TimedPath*> paths(n_);
     for (int a = 0; a < n_; ++a) paths[a] = &rootPaths_[a];
     for (int a = 0; a < n_; ++a) {
@@ -1083,11 +1087,11 @@ class CcbsSolver : public Solver {
                  "the high-level search (as many SIPP expansions as the search); it is the "
                  "answer once it costs at most w times the search's lower bound (stats-json "
                  "iterations: its steps)");
-    declareParam("pairwise_bound", "on", ParamDomain::onOff(),
-                 "with the incumbent: the root's lower bound from pairs of agents whose "
-                 "shortest paths conflict, each pair solved optimally alone (at most 256 "
-                 "expansions, within a quarter of the time limit), plus a greedy matching of "
-                 "their extra costs (CBSH's weighted dependency graph at the root)");
+    declareParam("group_bound", "on", ParamDomain::onOff(),
+                 "with the incumbent: the root's lower bound from disjoint groups of agents, "
+                 "each solved optimally alone (at most 256 expansions, within a quarter of the "
+                 "time limit): a greedy matching of the pairs whose shortest paths conflict, "
+                 "then unions of groups up to 8 agents where they need more together");
   }
   std::string name() const override { return "ccbs"; }
   std::string description() const override {
@@ -1146,7 +1150,7 @@ class CcbsSolver : public Solver {
     o.w = doubleParam("w");
     o.prioritizedRoot = boolParam("prioritized_root");
     o.incumbent = boolParam("incumbent");
-    o.pairwiseBound = boolParam("pairwise_bound");
+    o.groupBound = boolParam("group_bound");
     const std::string avoidance = param("conflict_avoidance");
     o.conflictAvoidance = avoidance == "auto" ? fewEdgeLengths(problem.g(), kLatticeLengths)
                                               : boolParam("conflict_avoidance");

@@ -77,6 +77,10 @@
 //   shortest times and OPEN's least lower bound so far (focal_list.hpp), both lower bounds
 //   on the optimum, so the plan is within w of it. Turns by work, not time: a run is
 //   reproducible.
+// - Group bound (parameter group_bound, on; with the incumbent): the root's lower bound is
+//   raised to the sum of the shortest times plus the extra costs of disjoint groups of
+//   agents, each group solved optimally alone with a budget (ccbs_group_bound.hpp); every
+//   node's bound is at least its parent's, so the raise holds in the whole tree.
 // With w = 1 none of this runs: the search is the optimal one above.
 #include <mapf/solvers/solver.hpp>
 
