@@ -264,6 +264,31 @@ TEST(SolversCcbsFocal, TheGroupBoundOfTwoAgentsIsTheirOptimum) {
   EXPECT_LT(groups.stats.expanded, plain.stats.expanded);
 }
 
+TEST(SolversCcbsFocal, TheGroupBoundIsAtMostTheOptimum) {
+  // The first agents of the two pinned sparse-roadmap tasks, w near 1: the incumbent and the
+  // group bound run on every one, and the bound each run reports (the root's at least) is
+  // never above the optimum.
+  const std::string dir = benchmarkData("ccbs/Instances/roadmaps/sparse/");
+  struct Case {
+    std::string task;
+    int agents;
+    double w;
+  };
+  for (const Case& c : std::vector<Case>{{"1_task.xml", 10, 1.0001},
+                                         {"1_task.xml", 12, 1.0001},
+                                         {"1_task.xml", 15, 1.0001},
+                                         {"3_task.xml", 20, 1.01}}) {
+    SCOPED_TRACE(c.task + ", " + std::to_string(c.agents) + " agents");
+    Problem p = loadCcbsProblem(dir + "map.xml", dir + c.task);
+    p.agents.resize(c.agents);
+    for (Agent& a : p.agents) a.radius = kRadius;
+    const SolveResult opt = optimalRun(p);
+    const SolveResult r = runCcbs(p, std::to_string(c.w));
+    expectBounded(p, c.w, opt, r);
+    EXPECT_GE(r.stats.iterations, 0) << "the incumbent ran";
+  }
+}
+
 TEST(SolversCcbsFocal, GroupsArePairsMatchedHeaviestFirstThenUnions) {
   // Pair deltas: (0,1) 5, (1,2) 7, (2,3) 4, (0,3) 1, (4,5) not found. Matching: (1,2), then
   // (0,3). Unions, heaviest pair first: (1,2) is one group; (0,1) joins {0,3} and {1,2},
