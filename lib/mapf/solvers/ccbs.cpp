@@ -305,15 +305,16 @@ double CcbsSearch::groupLowerBound() {
   double lb = 0;
   for (int a = 0; a < n_; ++a) lb += incumbentSearch_->alone(a);
   const double limit = deadline_.elapsedSeconds() + deadline_.remainingSeconds();
+  GroupBoundOptions o;
+  o.untilSeconds = kGroupShare * limit;
   std::vector<std::pair<int, int>> candidates;
-  for (int a = 0; a < n_ && !deadline_.expired(); ++a)
+  for (int a = 0; a < n_ && !deadline_.expired() && deadline_.elapsedSeconds() < o.untilSeconds;
+       ++a)
     for (int b = a + 1; b < n_; ++b)
       if (firstConflict(a, incumbentSearch_->alonePath(a), b, incumbentSearch_->alonePath(b),
                         problem_.g(), detection()))
         candidates.emplace_back(a, b);
   const auto delta = [this](const std::vector<int>& agents) { return groupDelta(agents); };
-  GroupBoundOptions o;
-  o.untilSeconds = kGroupShare * limit;
   return lb + groupBound(n_, candidates, delta, deadline_, o);
 }
 
