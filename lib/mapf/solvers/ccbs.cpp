@@ -149,6 +149,14 @@ class CcbsSearch {
  public:
   CcbsSearch(const Problem& p, const CcbsOptions& o, const Deadline& d)
       : problem_(p), opt_(o), deadline_(d), n_(p.numAgents()), focalOpen_(o.w) {}
+  // A group's search (groupDelta): p's agents are `parent`'s agents `parentAgents`, whose
+  // usable subgraphs and distance tables it takes from `parent` instead of making them again.
+  CcbsSearch(const Problem& p, const CcbsOptions& o, const Deadline& d, const CcbsSearch& parent,
+             std::vector<int> parentAgents)
+      : CcbsSearch(p, o, d) {
+    parent_ = &parent;
+    parentAgents_ = std::move(parentAgents);
+  }
 
   SolveResult run();
 
@@ -225,10 +233,15 @@ class CcbsSearch {
   bool buildGeometry(std::string& error);
   // Whether agents a and b, resting at pa and pb, overlap.
   bool overlapAt(int a, VertexId pa, int b, VertexId pb) const;
-  std::vector<std::unique_ptr<AgentGraph>> graphs_;  // one per distinct footprint
+  // One per distinct footprint (shared with the group searches of the group bound).
+  std::vector<std::shared_ptr<const AgentGraph>> graphs_;
   std::vector<std::string> graphKeys_;
   std::vector<std::unique_ptr<Sipp>> sipps_;
   std::vector<int> graphOf_;
+  const CcbsSearch* parent_ = nullptr;  // a group's search: the search it serves
+  std::vector<int> parentAgents_;       // ... and its agents' indices there
+  // A group's search: agent a's subgraph and distances, from the parent search.
+  void borrowFootprint(int a);
   std::vector<std::vector<double>> dist_;
   std::deque<Node> nodes_;  // a deque: children keep pointers to their parents' paths
   std::vector<TimedPath> rootPaths_;
@@ -291,7 +304,7 @@ double CcbsSearch::groupDelta(const std::vector<int>& agents) {
   o.w = 1;
   o.incumbent = false;
   o.maxExpanded = kGroupExpansions;
-  const SolveResult r = CcbsSearch(group, o, deadline_).run();
+  const SolveResult r = CcbsSearch(group, o, deadline_, *this, agents).run();
   stats_.lowLevelSearches += r.stats.lowLevelSearches;
   stats_.lowLevelExpanded += r.stats.lowLevelExpanded;
   if (r.status != SolveStatus::Solved) return -1;
@@ -356,6 +369,19 @@ CcbsSearch::Whole CcbsSearch::improveIncumbent(long long searchStart, SolveResul
   }
   solved(paths, lb, res);
   return Whole::Plan;
+}
+
+void CcbsSearch::borrowFootprint(int a) {
+  const int pa = parentAgents_[a];
+  const std::shared_ptr<const AgentGraph>& graph = parent_->graphs_[parent_->graphOf_[pa]];
+  for (size_t k = 0; k < graphs_.size(); ++k)
+    if (graphs_[k] == graph) graphOf_[a] = static_cast<int>(k);
+  if (graphOf_[a] < 0) {
+    graphOf_[a] = static_cast<int>(graphs_.size());
+    graphs_.push_back(graph);
+    sipps_.push_back(std::make_unique<Sipp>(*graph));
+  }
+  dist_.push_back(parent_->dist_[pa]);
 }
 
 void CcbsSearch::gatherPaths(int id, std::vector<const TimedPath*>& paths,
@@ -797,6 +823,10 @@ SolveResult CcbsSearch::run() {
   // and per-agent exact heuristics.
   graphOf_.assign(n_, -1);
   for (int a = 0; a < n_; ++a) {
+    if (parent_) {
+      borrowFootprint(a);
+      continue;
+    }
     const bool shaped = !problem_.agents[a].shape.empty();
     std::string key;
     if (shaped) {

@@ -133,7 +133,8 @@ void LnsImprovement::reserveAll() {
   for (int a = 0; a < n_; ++a) pp_.reserve(a, paths()[a]);
 }
 
-bool LnsImprovement::replanInPlace(const std::vector<int>& n, std::map<int, TimedPath>& fresh) {
+bool LnsImprovement::replanInPlace(const std::vector<int>& n, std::map<int, TimedPath>& fresh,
+                                   double& gain) {
   std::vector<int> order = n;
   std::shuffle(order.begin(), order.end(), rng_);
   std::map<int, std::vector<int>> old;
@@ -152,13 +153,14 @@ bool LnsImprovement::replanInPlace(const std::vector<int>& n, std::map<int, Time
     pp_.reserve(a, r.path);
     fresh[a] = std::move(r.path);
   }
-  double gain = 0;
-  for (auto& [a, p] : fresh) gain += cost(a) - p.back().t;
+  gain = 0;
+  if (planned)
+    for (auto& [a, p] : fresh) gain += cost(a) - p.back().t;
   if (planned && gain > 1e-9 * std::max(1.0, soc_)) return true;
   // Restore the old reservations.
   for (auto& [a, p] : fresh) pp_.withdraw(a);
   for (auto& [a, ids] : old) pp_.reinstate(a, ids);
-  return planned;
+  return false;
 }
 
 bool LnsImprovement::step() {
@@ -176,15 +178,13 @@ bool LnsImprovement::step() {
   }
   const std::vector<int> n = neighbourhood(kind);
   std::map<int, TimedPath> fresh;
-  const bool planned = replanInPlace(n, fresh);
-  double gain = 0;
-  for (auto& [a, p] : fresh) gain += cost(a) - p.back().t;
-  if (!planned) gain = 0;
+  double gain = 0;  // (0 when some agent of n found no path)
+  const bool kept = replanInPlace(n, fresh, gain);
   double& w = weights_[static_cast<int>(kind)];
   w = kReaction * std::max(0.0, gain) + (1 - kReaction) * w;
   const double top = *std::max_element(weights_.begin(), weights_.end());
   for (double& x : weights_) x = std::max(x, kWeightFloor * top);
-  if (!planned || !(gain > 1e-9 * std::max(1.0, soc_))) return false;  // (restored)
+  if (!kept) return false;  // (restored)
   std::vector<TimedPath>& paths = pp_.paths();
   for (auto& [a, p] : fresh) {
     index(a, false);

@@ -13,6 +13,7 @@
 // agents whose paths visit the vertices nearest (breadth first) to a random vertex;
 // adaptive: one of the three drawn by weights that follow each kind's recent improvements
 // (ALNS, Ropke & Pisinger 2006).
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -57,8 +58,9 @@ class LnsImprovement {
   std::vector<int> randomNeighbourhood(std::vector<int> n);
   // The agents of n withdrawn from the table and replanned in a random order; kept in the
   // table (true, paths in `fresh`) when every one found a path and the sum of costs drops,
-  // otherwise the old reservations are put back.
-  bool replanInPlace(const std::vector<int>& n, std::map<int, TimedPath>& fresh);
+  // otherwise the old reservations are put back. `gain`: how much it dropped (0 when some
+  // agent found no path).
+  bool replanInPlace(const std::vector<int>& n, std::map<int, TimedPath>& fresh, double& gain);
   // The table with every agent's current path, the interval caches held across steps.
   void reserveAll();
   // Agents whose paths visit vertex v (the neighbourhoods' spatial index).

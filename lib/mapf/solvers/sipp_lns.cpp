@@ -6,7 +6,6 @@
 #include <cmath>
 #include <map>
 #include <memory>
-#include <numeric>
 #include <random>
 #include <set>
 #include <string>
@@ -58,7 +57,6 @@ class SippLnsSearch {
   // the collision graph, a random walk in it when it is larger than the neighbourhood, and
   // random agents when it is smaller.
   std::vector<int> collisionNeighbourhood(const std::vector<std::set<int>>& collisions);
-  double cost(int a) const { return paths()[a].empty() ? 0 : paths()[a].back().t; }
   const std::vector<TimedPath>& paths() const { return pp_->paths(); }
   // The agents colliding with `a` in the current plan (the table holds all of it), by the
   // validator's rule (paths_collide.hpp).
